@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from datcom_py.report.fmt import sci0
+from datcom_py.fortran_format import sci0
 
 
 def _number(case, namelist, name, default=None):

@@ -1,5 +1,5 @@
-"""Orchestration: which configuration a case describes, which methods run,
-and the ``Results`` they produce.
+"""Orchestration: which configuration a case describes, which builder makes
+its pages, and the ``Results`` they produce.
 
 Reference: the Fortran's main program and routine CHECK (lkampoli/DATCOM
 DIGITAL/datcom.f): the components present follow the namelists (BODY,
@@ -9,32 +9,73 @@ CMA/CLA once CM or CN has no method: routine INTERM), derivatives are
 printed per degree unless DERIV RAD, and body auxiliary output is printed
 when PART is set or the body is transonic (the Fortran's DOL2 flag).
 
-Configurations run: BODY ALONE (every regime of the body methods), WING
-ALONE and HORIZONTAL TAIL (``engine.surface``: subsonic points) and
-WING-BODY (``engine.wing_body``: subsonic points); a point beyond gets its
-error page. A BUILD case of any other configuration prints the component
-pages of the Fortran's build-up that ``engine.build.PAGE_BUILDERS`` can
-compute, in its order, and a marked error page for each other one.
+``run_case`` runs DATCOM's input check, names the configuration
+(``configuration``) and asks the one dispatch, ``engine.configurations``,
+for its pages: ``CONFIGURATIONS`` maps each configuration name, in the
+Fortran's order, to its whole-case builder and its BUILD component-page
+builder; a BUILD case whose configuration is not computed as a whole gets
+the Fortran's build-up (``configurations.build_up_pages``: every component
+page the engine can compute, in the Fortran's order, a marked error page
+for each other one).
+
+Layout (each layer imports only the layers above it in this list; the
+architecture test, ``tests/test_architecture.py``, checks there is no cycle):
+
+* ``inputs``: what the builders read from a case (``number``,
+  ``deck_section``, ``SURFACES``);
+* ``pages``: the page helpers every builder shares (``static_block``,
+  ``condition_cells``, ``error_page``, ``single``, ``not_computed_note``);
+* component modules, each taking a case and its ``FlightConditions`` and
+  returning results and pages: ``dynamic`` and ``flaps`` (pages added to a
+  configuration's), ``surface_part``, ``surface`` (wing or horizontal tail
+  alone), ``body`` (body alone; ``body_point`` for every configuration with
+  a body), ``vertical``, ``wing_body_cranked``, ``wing_body_supersonic``,
+  ``wing_body``, ``wing_body_tail``;
+* ``components``: ``Build``, one case's components computed once per
+  flight point, and each configuration's BUILD page builder;
+* ``build_dynamic`` (BUILD's dynamic pages), ``wing_body_tail_pages``
+  (a wing-body-tail case as a whole), ``build`` (which pages BUILD prints);
+* ``configurations``: the registry and the dispatch; this package.
+
+Adding a configuration (a canard, a configuration with jet power):
+
+1. its methods in ``datcom_py.methods`` (pure functions, one handbook
+   section per module, charts as data);
+2. its builder in an engine module of its own that imports those methods,
+   the helpers of ``engine.pages`` and the component results it builds on
+   (``engine.body.body_point``, ``engine.surface.surface_result``, ...):
+   ``case_pages(case, flight) -> (pages, errors)`` for a case of that
+   configuration, and/or ``component_page(build, point) -> list[Page]``
+   for its page among BUILD's component pages (with ``Build``'s cached
+   component results); raise ``UnsupportedConfiguration`` where its
+   methods stop, and the point gets a marked error page;
+3. one entry ``CONFIGURATIONS[name] = Configuration(case_pages,
+   component_page)`` in ``engine.configurations``, under the name DATCOM
+   prints, at its place in the Fortran's order.
+
+Nothing else changes: ``run_case`` and the BUILD loop find the builder in
+the registry. (A component the engine does not know yet, such as the
+canard's namelist, is also named in ``COMPONENTS`` and in
+``build.print_flags`` so that ``configuration`` and
+``build.printed_configurations`` name its configurations.)
 """
 
 from __future__ import annotations
 
-import importlib
-import math
-
-import numpy as np
-
 from datcom_py.checks import flap_span_check, major_errors
+from datcom_py.engine import flaps
+from datcom_py.engine.body import body_point, lifting_surfaces
+from datcom_py.engine.configurations import CONFIGURATIONS, Configuration, case_pages
+from datcom_py.engine.pages import RAD, condition_cells, fortran_xcp, static_block
 from datcom_py.errors import DatcomError, UnsupportedConfiguration
-from datcom_py.flight import (FlightConditionError, FlightConditions, FlightPoint,
-                              flight_conditions)
-from datcom_py.results import Block, Cell, CaseResult, Flag, Page, Results
+from datcom_py.flight import FlightConditionError, flight_conditions
+from datcom_py.results import CaseResult, Page, Results
+
+__all__ = ["CONFIGURATIONS", "METHOD_SETS", "RAD", "Configuration", "body_point", "check_methods",
+           "condition_cells", "configuration", "fortran_xcp", "lifting_surfaces", "run_case", "run_deck",
+           "static_block"]
 
 METHOD_SETS = ("classical",)
-RAD = 57.29578  # the Fortran's degrees per radian (COMMON /CONSNT/)
-STATIC_COLUMNS = ("ALPHA", "CD", "CL", "CM", "CN", "CA", "XCP", "CLA", "CMA", "CYB", "CNB", "CLB")
-DERIVATIVES = ("CLA", "CMA", "CYB", "CNB", "CLB")
-AUX_KEYS = ("WETTED_AREA", "XCG", "ZCG", "BASE_AREA", "CD0", "CDB", "CDF", "CDP")
 # namelists that make a case one of DATCOM's special analyses
 SPECIAL_CASES = (("LARWB", "LOW ASPECT RATIO WING-BODY"), ("TRNJET", "TRANSVERSE-JET CONTROL"),
                  ("HYPEFF", "HYPERSONIC FLAP"))
@@ -65,180 +106,6 @@ def configuration(case) -> str:
     if parts[:2] == ["WING", "BODY"]:
         parts = ["WING-BODY"] + parts[2:]
     return "-".join(parts)
-
-
-def fortran_xcp(cm, cn, cma, cla) -> list[Cell]:
-    """XCP as the Fortran prints it (routine INTERM): CM/CN per alpha while
-    both exist; from the first alpha where CM or CN has no method onwards,
-    CMA/CLA. A zero denominator gives 1e20 (printed ``******``). Each
-    argument is a list of Cells. Result [fraction of reference length]."""
-    out, use_derivatives = [], False
-    for m, n, ma, la in zip(cm, cn, cma, cla):
-        if not use_derivatives and (m.flag is Flag.NDM or n.flag is Flag.NDM):
-            use_derivatives = True
-        if not use_derivatives:
-            if m.flag is Flag.NA:
-                out.append(Cell.marker(Flag.NA))
-            elif not (m.is_value and n.is_value):
-                out.append(Cell.marker(Flag.BLANK))
-            else:
-                out.append(Cell.number(m.value / n.value if n.value != 0 else 1e20))
-            continue
-        if ma.flag is Flag.NDM or la.flag is Flag.NDM:
-            out.append(Cell.marker(Flag.NDM))
-        elif not (ma.is_value and la.is_value):
-            out.append(Cell.marker(Flag.BLANK))
-        else:
-            out.append(Cell.number(ma.value / la.value if la.value != 0 else 1e20))
-    return out
-
-
-def _cells(values, flags, n: int, factor: float = 1.0) -> list[Cell]:
-    values = np.broadcast_to(np.asarray(values, dtype=float), (n,))
-    flags = [Flag.VALUE] * n if flags is None else list(np.broadcast_to(np.asarray(flags), (n,)))
-    out = []
-    for v, f in zip(values, flags):
-        f = Flag(int(f))
-        if f is Flag.VALUE:
-            out.append(Cell.number(float(v) * factor if math.isfinite(v) else float("nan")))
-        else:
-            out.append(Cell.marker(f))
-    return out
-
-
-def _number(case, namelist, name, default=None):
-    value = case.get(namelist, name)
-    if value is None or (isinstance(value, float) and math.isnan(value)):
-        return default
-    return float(value)
-
-
-def single(value: float) -> float:
-    """``value`` as the Fortran holds it, in single precision (REAL*4): the
-    printed reference and flight values round from that (0.8325 is stored as
-    0.83249998 and prints 0.832 in F8.3)."""
-    return float(np.float32(value))
-
-
-def condition_cells(point: FlightPoint) -> dict[str, Cell]:
-    def cell(v):
-        return Cell.marker(Flag.BLANK) if v is None else Cell.number(single(v))
-    return {"MACH": cell(point.mach), "ALTITUDE": cell(point.altitude),
-            "VELOCITY": cell(point.velocity), "PRESSURE": cell(point.pressure),
-            "TEMPERATURE": cell(point.temperature), "REYNOLDS": cell(point.reynolds_per_ft)}
-
-
-def reference_values(case) -> dict[str, float]:
-    ref = {"SREF": _number(case, "OPTINS", "SREF"), "CBARR": _number(case, "OPTINS", "CBARR"),
-           "BLREF": _number(case, "OPTINS", "BLREF"),
-           "XCG": _number(case, "SYNTHS", "XCG", 0.0), "ZCG": _number(case, "SYNTHS", "ZCG", 0.0)}
-    return ref
-
-
-def static_block(columns, alpha, alpha_given, deriv: str) -> Block:
-    """The static table from a method result's ``columns[name] = (values,
-    flags)``; derivatives per radian when ``deriv`` is RAD."""
-    n = len(alpha)
-    table = {"ALPHA": [Cell.number(a) if ok else Cell.marker(Flag.NDM)
-                       for a, ok in zip(alpha, alpha_given)]}
-    for name in STATIC_COLUMNS[1:]:
-        if name == "XCP":
-            continue
-        factor = RAD if (deriv == "RAD" and name in DERIVATIVES) else 1.0
-        values, flags = columns.get(name, (np.full(n, np.nan), np.full(n, int(Flag.NDM))))
-        table[name] = _cells(values, flags, n, factor)
-    table["XCP"] = fortran_xcp(table["CM"], table["CN"], table["CMA"], table["CLA"])
-    rows = [tuple(table[c][i] for c in STATIC_COLUMNS) for i in range(n)]
-    return Block("static", STATIC_COLUMNS, rows)
-
-
-# the body method's property names -> the auxiliary page's keys
-_PROPERTY_KEYS = {"WETTED AREA": "WETTED_AREA", "XCG": "XCG", "ZCG": "ZCG",
-                  "BASE AREA": "BASE_AREA", "ZERO LIFT DRAG": "CD0", "BASE DRAG": "CDB",
-                  "FRICTION DRAG": "CDF", "PRESSURE DRAG": "CDP"}
-
-
-def _part_cells(properties) -> dict[str, Cell]:
-    """BASIC BODY PROPERTIES cells; NDM where the method gives nothing."""
-    cells = {key: Cell.marker(Flag.NDM) for key in AUX_KEYS}
-    for name, key in _PROPERTY_KEYS.items():
-        if name not in properties:
-            continue
-        value, flag = properties[name]
-        flag = Flag(int(flag))
-        cells[key] = Cell.number(float(value)) if flag is Flag.VALUE and value is not None \
-            else Cell.marker(flag)
-    return cells
-
-
-def lifting_surfaces(case) -> int:
-    """How many of a wing ($WGPLNF) and a horizontal tail ($HTPLNF) the case
-    has: the body's transonic interpolation (TRSONI/TRSONJ) runs once per
-    surface in the Fortran, which changes the body numbers it prints."""
-    return sum(1 for name in ("WGPLNF", "HTPLNF") if case.has(name))
-
-
-def error_page(point: FlightPoint, config: str, caseid: str, message: str) -> Page:
-    """In place of one flight point's pages: the reason it was not computed."""
-    return Page(kind="error", configuration=config, caseid=caseid,
-                condition=condition_cells(point), notes=[message])
-
-
-def _body_module():
-    try:
-        geometry = importlib.import_module("datcom_py.geometry.body")
-        methods = importlib.import_module("datcom_py.methods.classical.body")
-    except ImportError as exc:  # the body methods are not in this build
-        raise UnsupportedConfiguration(f"body-alone methods are not available ({exc})") from exc
-    return geometry, methods
-
-
-def body_point(case, body, point: FlightPoint, flight: FlightConditions, ref):
-    """The body-alone methods at one flight point (``ref``: SREF CBARR BLREF
-    XCG ZCG); the wing and horizontal tail present change the transonic
-    interpolation (``lifting_surfaces``)."""
-    methods = _body_module()[1]
-    options = {"lifting_surfaces": lifting_surfaces(case)}
-    roughness = _number(case, "OPTINS", "ROUGFC")
-    if roughness and roughness > 1e-10:  # the Fortran keeps its default below this
-        options["roughness"] = roughness
-    return methods.body_alone(
-        body, mach=point.mach, reynolds_per_ft=point.reynolds_per_ft,
-        alpha_deg=flight.alpha_deg, sref=ref["SREF"], cbarr=ref["CBARR"],
-        blref=ref["BLREF"], xcg=ref["XCG"], zcg=ref["ZCG"],
-        hypersonic=flight.hypersonic, stmach=flight.stmach, tsmach=flight.tsmach, **options)
-
-
-def _body_alone_pages(case, flight: FlightConditions) -> tuple[list[Page], list[str]]:
-    geometry = _body_module()[0]
-    body = geometry.BodyGeometry.from_namelist(dict(case.namelists["BODY"]))
-    ref = reference_values(case)
-    missing = [k for k in ("SREF", "CBARR", "BLREF") if ref[k] is None]
-    if missing:
-        raise UnsupportedConfiguration(f"body alone without OPTINS {', '.join(missing)} "
-                                       "is not supported yet")
-    pages, errors = [], []
-    for point in flight.points:
-        common = dict(configuration="BODY ALONE", caseid=case.caseid,
-                      condition=condition_cells(point),
-                      reference={k: Cell.number(single(v)) for k, v in ref.items()})
-        try:
-            result = body_point(case, body, point, flight, ref)
-        except UnsupportedConfiguration as exc:
-            message = f"MACH {point.mach:.3f}: {exc}"
-            errors.append(message)
-            pages.append(error_page(point, "BODY ALONE", case.caseid, message))
-            continue
-        block = static_block(result.columns, flight.alpha_deg, flight.alpha_given, case.deriv)
-        pages.append(Page(kind="static", blocks=[block], **common))
-        if case.damp:  # the DYNAMIC DERIVATIVES page (engine.dynamic)
-            from datcom_py.engine.dynamic import body_alone_dynamic
-            before, after = body_alone_dynamic(case, body, point, flight, ref, result, common)
-            pages[-1:-1] = before
-            pages += after
-        if case.part or flight.regime(point.mach) == "transonic":
-            pages.append(Page(kind="auxiliary", scalars=_part_cells(result.properties), **common))
-    return pages, errors
 
 
 def _input_check(case):
@@ -282,40 +149,7 @@ def run_case(case, methods: str = "classical") -> CaseResult:
         pages.append(Page(kind="aborted", caseid=case.caseid, notes=[reason]))
         return CaseResult(index=case.index, caseid=case.caseid, pages=pages,
                           errors=[f"case aborted by the DATCOM input check: {reason}"])
-    config = configuration(case)
-    # BUILD adds component pages only when there are several components
-    # (routine CHECK); a body alone prints its one page either way.
-    if config == "BODY ALONE":
-        computed, errors = _body_alone_pages(case, flight)
-    elif config in ("WING ALONE", "HORIZONTAL TAIL"):
-        from datcom_py.engine.surface import surface_alone_pages
-        computed, errors = surface_alone_pages(
-            case, flight, config, (static_block, condition_cells, error_page, single))
-    elif config in ("VERTICAL TAIL", "VENTRAL FIN", "VERTICAL TAIL-VENTRAL FIN"):
-        from datcom_py.engine.vertical import vertical_tail_alone_pages
-        computed, errors = vertical_tail_alone_pages(
-            case, flight, (static_block, condition_cells, error_page, single))
-        if errors:  # all or nothing, as for the wing and horizontal tail alone
-            raise UnsupportedConfiguration("; ".join(errors))
-    elif config == "WING-BODY":
-        from datcom_py.engine.wing_body import wing_body_pages
-        computed, errors = wing_body_pages(
-            case, flight, (static_block, condition_cells, error_page, single), body_point)
-    elif config in ("WING-BODY-HORIZONTAL TAIL", "WING-BODY-VERTICAL TAIL", "WING-BODY-VERTICAL TAIL-HORIZONTAL TAIL",
-                    "WING-BODY-VERTICAL TAIL-VENTRAL FIN") and not case.build:
-        from datcom_py.engine.wing_body_tail import configuration_pages
-        computed, errors = configuration_pages(
-            case, flight, config, (static_block, condition_cells, error_page, single), body_point)
-    elif case.build:  # component pages of a configuration not computed as a whole
-        from datcom_py.engine.build import build_pages
-        computed, errors = build_pages(
-            case, flight, (static_block, condition_cells, error_page, single), body_point)
-        if not any(p.kind in ("static", "section") for p in computed):
-            raise UnsupportedConfiguration("; ".join(errors))
-    else:
-        raise UnsupportedConfiguration(
-            f"configuration {config or 'without components'}"
-            f"{' with BUILD' if case.build else ''} is not implemented yet")
+    computed, errors = case_pages(case, flight, configuration(case))  # engine.configurations
     if not any(p.kind != "error" for p in computed):
         raise UnsupportedConfiguration("; ".join(errors))
     _reference_on_error_pages(computed)
@@ -328,7 +162,6 @@ def run_deck(deck, methods: str = "classical") -> Results:
     ``CaseResult.errors`` and the other cases still run."""
     check_methods(methods)
     results = Results(source=deck.file)
-    from datcom_py.engine import flaps
     flap_run = flaps.start_run()  # the Fortran's flap state lasts the whole run
     for case in deck.cases:
         if not case.runnable:

@@ -15,8 +15,21 @@ combinations reuse them.
 
 from __future__ import annotations
 
+from types import SimpleNamespace
+
+import numpy as np
+
+from datcom_py.engine import wing_body_tail as wbt
+from datcom_py.engine.components import vertical_tail_page
+from datcom_py.engine.dynamic import (NOT_COVERED, RAD, _first, _wing_body_factors, body_derivatives,
+                                      combination_derivatives, dynamic_page, note_page, surface_derivatives,
+                                      tail_without_wing, vertical_tail_derivatives, warning_pages)
+from datcom_py.engine.inputs import number as _number
 from datcom_py.errors import UnsupportedConfiguration
-from datcom_py.results import Page
+from datcom_py.geometry.planform import Planform
+from datcom_py.methods.classical.dynamic_wing_body import wing_body_dynamic
+from datcom_py.methods.classical.wing_body_lift import interference_factors
+from datcom_py.results import Flag, Page
 
 # configuration -> the code of its derivatives
 CODES = {"BODY ALONE": "B", "WING ALONE": "W", "HORIZONTAL TAIL": "H", "VERTICAL TAIL": "V",
@@ -30,30 +43,22 @@ def _key(point) -> str:
 
 
 def _body(build, point):
-    from datcom_py.engine import build as b
-    from datcom_py.engine.dynamic import body_derivatives
-
-    return body_derivatives(build.case, b._body(build), point, build.flight, b.reference(build),
-                            b._body_result(build, point))
+    return body_derivatives(build.case, build.body(), point, build.flight, build.reference(),
+                            build.body_result(point))
 
 
 def _surface(config: str):
     def make(build, point):
-        from datcom_py.engine import build as b
-        from datcom_py.engine.dynamic import surface_derivatives
-
-        _, planform, data, _, _ = b._surface(build, config)
-        result = b._surface_result(build, config, point)
+        _, planform, data, _, _ = build.surface_setup(config)
+        result = build.surface_result(config, point)
         return surface_derivatives(build.case, build.flight, config, point, planform, data,
-                                   b.reference(build), result, with_body=build.case.has("BODY"))
+                                   build.reference(), result, with_body=build.case.has("BODY"))
     return make
 
 
 def _horizontal_page(build, point):
     """The horizontal tail's derivatives as its page prints them (without a
     wing the Fortran skips its pitching overlay: ``tail_without_wing``)."""
-    from datcom_py.engine.dynamic import tail_without_wing
-
     result = derivatives(build, "H", point)
     if build.case.has("WGPLNF"):
         return result
@@ -62,9 +67,6 @@ def _horizontal_page(build, point):
 
 def _wing_body(build, point):
     """DNPAWB's combination of the body's and the wing's derivatives."""
-    from datcom_py.engine.dynamic import _wing_body_factors
-    from datcom_py.methods.classical.dynamic_wing_body import wing_body_dynamic
-
     k_wb, k_bw = _wing_body_factors(build.case)
     return wing_body_dynamic(derivatives(build, "W", point), derivatives(build, "B", point),
                              k_wing_body=k_wb, k_body_wing=k_bw,
@@ -74,16 +76,7 @@ def _wing_body(build, point):
 def _vertical(build, point):
     """SUBWBT/CLRDER from the vertical tail's static CYB at the first angle
     of attack: the VERTICAL TAIL page's (engine.vertical, cached), per degree."""
-    from types import SimpleNamespace
-
-    import numpy as np
-
-    from datcom_py.engine import build as b
-    from datcom_py.engine.dynamic import RAD, vertical_tail_derivatives
-    from datcom_py.geometry.planform import Planform
-    from datcom_py.results import Flag
-
-    page = b.vertical_tail_page(build, point)[0]
+    page = vertical_tail_page(build, point)[0]
     cell = page.blocks[0].column("CYB")[0]
     if cell.flag is not Flag.VALUE:
         raise UnsupportedConfiguration("the vertical tail's static CYB has no value")
@@ -92,15 +85,12 @@ def _vertical(build, point):
         dict(build.case.namelists["VTPLNF"]), vertical=True))
     result = SimpleNamespace(columns={"CYB": (np.array([cyb]), np.array([int(Flag.VALUE)]))})
     return vertical_tail_derivatives(build.case, build.flight, point, planform, result,
-                                     b.reference(build))
+                                     build.reference())
 
 
 def _tail_factors(case) -> tuple[float, float]:
     """K_H(B), K_B(H) of Fig. 4.3.1.2-10 at the horizontal tail's d/b =
     (SSPN - SSPNE)/SSPN (the tail in the wing's place of DNPAWB)."""
-    from datcom_py.engine.dynamic import _number
-    from datcom_py.methods.classical.wing_body_lift import interference_factors
-
     semispan, exposed = _number(case, "HTPLNF", "SSPN"), _number(case, "HTPLNF", "SSPNE")
     f = interference_factors(body_diameter=2.0 * (semispan - exposed), semispan=semispan)
     return f.k_wing_body, f.k_body_wing
@@ -115,17 +105,13 @@ def _tail_pitch(build, point) -> dict:
     (``wing_body_tail.downwash_columns``); DXAC = BD(63), the CG minus the
     tail's a.c. (``wing_body_tail.tail_geometry``'s arm) [ft]; SBW/BH, the
     wing and tail semi-spans."""
-    from datcom_py.engine import build as b
-    from datcom_py.engine import wing_body_tail as wbt
-    from datcom_py.engine.dynamic import _first
-
     case, flight = build.case, build.flight
     config = "WING-BODY-HORIZONTAL TAIL"
     tails = build.once(f"{config} setup", lambda: wbt.setup(case, flight, config))[1]
     ref = tails.wing_body[3]
     tail, data = tails.horizontal[:2]
     tail_result = wbt.horizontal_tail_result(case, flight, point, tails, ref)
-    wing_result = b._surface_result(build, "WING ALONE", point)
+    wing_result = build.surface_result("WING ALONE", point)
     down = wbt.downwash_columns(case, flight, point, tails, wing_result, ref)
     geometry = wbt.tail_geometry(case, tail, data(point), tail_result, ref, point.mach,
                                  tails.wing_body[0].nose_x)
@@ -144,8 +130,6 @@ def _combination(config: str):
     so SUBWBT/CLRDER add nothing for it (checked on
     shared/oracle/openpost__for005 cases 2 and 3: every cell)."""
     def make(build, point):
-        from datcom_py.engine.dynamic import combination_derivatives
-
         if build.flight.regime(point.mach) != "subsonic":
             raise UnsupportedConfiguration(f"{build.flight.regime(point.mach)} tail-combination "
                                            "dynamic derivatives are not implemented yet")
@@ -178,8 +162,6 @@ def dynamic_pages(build, config: str, point, common: dict) -> list[Page]:
     """[the dynamic page of ``config`` at ``point``] (``common`` its static
     page's configuration, caseid, condition, reference), or [a marked note
     page] where our methods stop; [] without a DAMP card."""
-    from datcom_py.engine.dynamic import NOT_COVERED, dynamic_page, note_page
-
     if not build.case.damp:
         return []
     code = CODES.get(config)
@@ -194,8 +176,6 @@ def dynamic_pages(build, config: str, point, common: dict) -> list[Page]:
 
 def body_warning_pages(build, point) -> list[Page]:
     """DYNBOD's warnings, printed before the point's first page."""
-    from datcom_py.engine.dynamic import NOT_COVERED, warning_pages
-
     if not (build.case.damp and build.case.has("BODY")):
         return []
     try:

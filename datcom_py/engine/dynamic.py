@@ -16,7 +16,7 @@ Entry points, one per page builder (each returns a list of pages, a marked
 note page where our methods stop):
 
 * ``body_alone_dynamic(case, body, point, flight, ref, body_result, common)``
-  (engine ``_body_alone_pages``; ``body_result`` the body-alone method's);
+  (``engine.body.body_alone_pages``; ``body_result`` the body-alone method's);
 * ``surface_dynamic(case, flight, config, point, planform, data, ref, result,
   common)`` (engine.surface, config "WING ALONE" / "HORIZONTAL TAIL");
 * ``wing_body_dynamic_pages(...)`` (engine.wing_body: the BUILD component
@@ -28,10 +28,21 @@ note page where our methods stop):
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
+from datcom_py.engine.inputs import number as _number
 from datcom_py.errors import UnsupportedConfiguration
+from datcom_py.geometry.planform import Planform
+from datcom_py.methods.classical import dynamic_wing as dw
+from datcom_py.methods.classical.dynamic_body import DynamicDerivatives, body_dynamic, first_row_column
+from datcom_py.methods.classical.dynamic_vertical import tail_levers, vertical_tail_dynamic
+from datcom_py.methods.classical.dynamic_wing_body import (PITCH_ACCEL, combine_lateral,
+                                                           horizontal_tail_pitch, wing_body_dynamic)
+from datcom_py.methods.classical.wing_body_lift import interference_factors
+from datcom_py.methods.classical.wing_moment import (aerodynamic_center, moment_per_normal_force,
+                                                     moment_reference_from_root)
 from datcom_py.results import Block, Cell, Flag, Page
 
 DYNAMIC_COLUMNS = ("ALPHA", "CLQ", "CMQ", "CLAD", "CMAD", "CLP", "CYP", "CNP", "CNR", "CLR")
@@ -42,12 +53,6 @@ UNUSED = 1.0e-30  # the Fortran's marker of a value never computed: HEADR does n
 NOT_COVERED = (UnsupportedConfiguration, NotImplementedError, ValueError)
 SURFACE_NAMELISTS = {"WING ALONE": ("WGPLNF", "XW", "ALIW", "ZW"),
                      "HORIZONTAL TAIL": ("HTPLNF", "XH", "ALIH", "ZH")}
-
-
-def _number(case, namelist, name, default=None):
-    """The deck value as a float, ``default`` when not given (``engine.surface``'s rule)."""
-    from datcom_py.engine.surface import _number as number
-    return number(case, namelist, name, default)
 
 
 def _cells(values, flags, n: int, factor: float) -> list[Cell]:
@@ -116,8 +121,6 @@ def body_derivatives(case, body, point, flight, ref, body_result):
     of attack (DYNBOD reads SBD(18), SBD(110): the body method's ``CNA``
     and ``CMA`` details; checked with the Fortran on an ogive-cylinder at
     M 2.0, where the first-row slopes differ from them by 0.6 and 3 %)."""
-    from datcom_py.methods.classical.dynamic_body import body_dynamic
-
     details = getattr(body_result, "details", {}) or {}
     if getattr(body_result, "regime", "") == "supersonic" and "CNA" in details:
         cla, cma = float(details["CNA"]), float(details["CMA"])
@@ -170,11 +173,6 @@ def surface_derivatives(case, flight, config: str, point, planform, data, ref, r
     section data (``data(point)``, the engine.surface section function).
     The moment reference is XCG for both surfaces (the dynamic methods'
     A(173), unlike the horizontal tail's static moment about XH)."""
-    from datcom_py.methods.classical import dynamic_wing as dw
-    from datcom_py.methods.classical.wing_moment import (aerodynamic_center,
-                                                         moment_per_normal_force,
-                                                         moment_reference_from_root)
-
     namelist, apex, incidence, height = SURFACE_NAMELISTS[config]
     x_ref = moment_reference_from_root(planform, xcg=ref["XCG"],
                                        xw=_number(case, "SYNTHS", apex, 0.0),
@@ -207,10 +205,6 @@ def tail_without_wing(result, n: int):
     CLAD and CMAD NDM on every row, and CYP, CNP, CNR (HORTYW's zeros) NDM
     on the first row; CLP and CLR are SUBHYW's and CLRDER's (checked with
     the Fortran on ``fixtures/dcm/damp/htail``)."""
-    from dataclasses import replace
-
-    from datcom_py.methods.classical.dynamic_body import first_row_column
-
     columns = dict(result.columns)
     for name in ("CLQ", "CMQ", "CYP", "CNP", "CNR"):
         columns[name] = first_row_column(n, None, flag=Flag.NDM)
@@ -235,8 +229,6 @@ def surface_dynamic(case, flight, config: str, point, planform, data, ref, resul
 def _wing_body_factors(case) -> tuple[float, float]:
     """K_W(B), K_B(W) of §4.3.1.2 at d/b = (SSPN - SSPNE)/SSPN (DNPAWB's
     WB(2), WB(3))."""
-    from datcom_py.methods.classical.wing_body_lift import interference_factors
-
     semispan, exposed = _number(case, "WGPLNF", "SSPN"), _number(case, "WGPLNF", "SSPNE")
     factors = interference_factors(body_diameter=2.0 * (semispan - exposed), semispan=semispan,
                                    incidence_deg=_number(case, "SYNTHS", "ALIW", 0.0))
@@ -253,8 +245,6 @@ def wing_body_dynamic_pages(case, flight, point, body, planform, data, ref, body
     combination is DNPAWB's (``dynamic_wing_body.wing_body_dynamic``) from
     the body's DYNBOD and the wing's SUBPAW/SUBRYW results (the wing with
     the body present); where a part is not covered, a note page."""
-    from datcom_py.methods.classical.dynamic_wing_body import wing_body_dynamic
-
     out: dict[str, list[Page]] = {"before": [], "BODY ALONE": [], "WING ALONE": [],
                                   "WING-BODY": []}
     try:
@@ -286,9 +276,6 @@ def vertical_tail_derivatives(case, flight, point, planform, result, ref):
     SREF] and its levers (XV, ZV, VERTUP); ``planform`` the tail's
     ``Planform`` (``vertical=True``). CLP and CLR are NDM behind a wing of
     negative exposed quarter-chord sweep."""
-    from datcom_py.geometry.planform import Planform
-    from datcom_py.methods.classical.dynamic_vertical import tail_levers, vertical_tail_dynamic
-
     lever, height = tail_levers(planform, x_tail=_number(case, "SYNTHS", "XV", 0.0),
                                 z_tail=_number(case, "SYNTHS", "ZV", 0.0), xcg=ref["XCG"],
                                 zcg=ref["ZCG"],
@@ -320,11 +307,6 @@ def combination_derivatives(config: str, parts: dict, *, tail_body_factors=None,
     * rolling and yawing: ``dynamic_wing_body.combine_lateral``.
     Checked against gen_wbhv_003..006's printed pages (tests/engine/
     test_dynamic_combinations.py)."""
-    from datcom_py.methods.classical.dynamic_body import DynamicDerivatives
-    from datcom_py.methods.classical.dynamic_wing_body import (PITCH_ACCEL, combine_lateral,
-                                                               horizontal_tail_pitch,
-                                                               wing_body_dynamic)
-
     code = COMBINATIONS[config]
     if code == "BH":
         if tail_body_factors is None:
@@ -390,11 +372,6 @@ def vertical_tail_alone_dynamic(case, flight, point, result, ref, common,
     the tail's (``clp_side_force_slope``: the Fortran's CLP left from the
     tail's page). Checked with the Fortran on
     fixtures/dcm/vtail/vtail_damp_001..004."""
-    from dataclasses import replace
-
-    from datcom_py.methods.classical.dynamic_body import first_row_column
-    from datcom_py.methods.classical.dynamic_vertical import vertical_tail_dynamic
-
     n = len(flight.alpha_deg)
     regime = flight.regime(point.mach)
     try:

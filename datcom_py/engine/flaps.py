@@ -35,7 +35,13 @@ import math
 
 import numpy as np
 
+from datcom_py.engine.inputs import SURFACES, deck_section
+from datcom_py.engine.inputs import number as _number
 from datcom_py.errors import UnsupportedConfiguration
+from datcom_py.methods.classical.flap_hinge import HingeGeometry
+from datcom_py.methods.classical.flap_lift import Surface, flap_segments, inboard_span_outside_body
+from datcom_py.methods.classical.flap_moment import CLEAN_TABLE, MomentGeometry
+from datcom_py.methods.classical.high_lift import InducedDragInputs, mean_chord_ratio, symmetric_flap
 from datcom_py.results import Block, Cell, Flag, Page
 
 FLAP_TYPES = {1: "PLAIN TRAILING-EDGE", 2: "SINGLE-SLOTTED", 3: "FOWLER", 4: "DOUBLE-SLOTTED",
@@ -95,8 +101,6 @@ def section_thickness(case, section, namelist: str = "WGSCHR", letter: str = "W"
     gen_flap_006), not the designation's rounded 0.14 the section page
     prints; it matters in HINGE's (TANPHE - t/c). Sections given as
     characteristics ($WGSCHR TOVC) keep their value."""
-    from datcom_py.engine.surface import deck_section
-
     try:
         return float(deck_section(case, namelist, letter).thickness_ratio)
     except (UnsupportedConfiguration, ValueError, KeyError):
@@ -104,8 +108,6 @@ def section_thickness(case, section, namelist: str = "WGSCHR", letter: str = "W"
 
 
 def _surface(planform, section, sref: float, thickness: float):
-    from datcom_py.methods.classical.flap_lift import Surface
-
     return Surface(semispan=planform.semi_span, root_chord=planform.chord_root, taper_ratio=planform.taper,
                    tan_le_minus_tan_te=planform.tan_sweep(0.0) - planform.tan_sweep(1.0),
                    aspect_ratio=planform.aspect_ratio,
@@ -115,10 +117,6 @@ def _surface(planform, section, sref: float, thickness: float):
 
 
 def _hinge(flap: dict, planform, surface, span_inboard: float):
-    from datcom_py.methods.classical.flap_hinge import HingeGeometry
-    from datcom_py.methods.classical.flap_lift import flap_segments
-    from datcom_py.methods.classical.high_lift import mean_chord_ratio
-
     chords = dict(chord_inboard=flap["CHRDFI"], chord_outboard=flap["CHRDFO"])
     segments = flap_segments(surface, span_inboard=span_inboard, span_outboard=flap["SPANFO"], **chords)
     return HingeGeometry(
@@ -133,8 +131,6 @@ def _hinge(flap: dict, planform, surface, span_inboard: float):
 
 
 def _moment(planform, section, ref, xw: float, alpha0: float):
-    from datcom_py.methods.classical.flap_moment import MomentGeometry
-
     return MomentGeometry(
         exposed_semispan=planform.semi_span_exposed, semispan=planform.semi_span,
         exposed_root_chord=planform.chord_root_exposed, exposed_taper=planform.taper_exposed,
@@ -174,9 +170,6 @@ def compute_flap(case, flight, point, planform, section, wing_result, ref, *, xw
     CLA, ALPHA0); ``drag_alpha`` DRAGFP's angles when not the wing's
     ``drag_angles``; raises UnsupportedConfiguration where the method is
     not implemented."""
-    from datcom_py.methods.classical.flap_lift import inboard_span_outside_body
-    from datcom_py.methods.classical.high_lift import InducedDragInputs, symmetric_flap
-
     flap = dict(case.namelists["SYMFLP"])
     if _flap_number(flap, "JETFLP", 0.0) >= 0.5:
         raise UnsupportedConfiguration("$SYMFLP JETFLP (jet flaps, section 6.1.4.1 jet-flap method)")
@@ -275,9 +268,6 @@ def symmetric_flap_pages(case, flight, point, planform, data, wing_result, ref, 
     """The flap page of ``point`` (or a marked note where our methods stop);
     ``state`` carries the FLAPCM station table from one flight point of the
     case to the next, as the Fortran keeps it between calls."""
-    from datcom_py.engine.surface import SURFACES, _number
-    from datcom_py.methods.classical.flap_moment import CLEAN_TABLE
-
     if not case.has("SYMFLP"):
         return []
     run = RUN_STATE.get()
@@ -317,8 +307,6 @@ def tail_flap_pages(case, flight, point, tail, tail_result, wing_result, epsilon
     dynamic-pressure ratio enters: the increments are the tail's on SREF
     and CBARR about the CG. ``tail`` = (planform, point -> section data);
     ``epsilon`` the downwash at the tail per angle [deg]."""
-    from datcom_py.methods.classical.flap_moment import CLEAN_TABLE
-
     run = RUN_STATE.get()
     state = run if run is not None else {}
     planform, data = tail[0], tail[1]

@@ -20,14 +20,22 @@ from dataclasses import replace
 
 import numpy as np
 
+from datcom_py.engine.dynamic import surface_dynamic
+from datcom_py.engine.flaps import symmetric_flap_pages
+from datcom_py.engine.inputs import SURFACES, deck_section
+from datcom_py.engine.inputs import number as _number
+from datcom_py.engine.pages import condition_cells, error_page, not_computed_note, single, static_block
+from datcom_py.engine.surface_part import coordinates_page, panel_friction, planform_page
 from datcom_py.errors import UnsupportedConfiguration
+from datcom_py.geometry.planform import Planform
+from datcom_py.methods.classical.section import (last_mach_zero_lift_angle, section_characteristics,
+                                                 section_clmax, section_reference_chord)
+from datcom_py.methods.classical.wing import (SectionData, given_characteristics, section_from_namelist,
+                                              wing_alone, with_given_characteristics)
+from datcom_py.methods.classical.wing_supersonic import supersonic_wing_alone
+from datcom_py.methods.classical.wing_transonic import transonic_wing_alone
 from datcom_py.results import Block, Cell, Flag, Page
 
-# configuration -> (planform, characteristics namelist, card letter, SYNTHS apex, incidence)
-SURFACES = {
-    "WING ALONE": ("WGPLNF", "WGSCHR", "W", "XW", "ALIW", "WING"),
-    "HORIZONTAL TAIL": ("HTPLNF", "HTSCHR", "H", "XH", "ALIH", "HORIZONTAL TAIL"),
-}
 MACH_COLUMNS = ("MACH", "LIFT-CURVE-SLOPE", "XAC")
 # printed after the INPUT DIMENSIONS line for a cranked or double-delta wing
 # (shared/oracle/lkampoli__ex2 cases 2 and 3, arktools__sprob)
@@ -36,48 +44,8 @@ TRANSONIC_FAIRING_NOTE = "0*** DATCOM-PY: TRANSONIC WING: THE DATA FAIRING PAGE 
 PART_TWO_PANEL_NOTE = "0*** DATCOM-PY: PART PLANFORM PAGE OF A CURVED (TYPE 4) WING NOT PRINTED"
 
 
-def _number(case, namelist, name, default=None):
-    value = case.get(namelist, name)
-    if isinstance(value, tuple):
-        value = value[0] if value else None
-    if value is None or (isinstance(value, float) and math.isnan(value)):
-        return default
-    return float(value)
-
-
-def deck_section(case, characteristics: str, letter: str):
-    """The airfoil section of a surface: its NACA card, else the coordinates
-    of its characteristics namelist (XCORD with YUPPER/YLOWER, or MEAN/THICK
-    when TYPEIN = 2; LERI for the wing and horizontal tail)."""
-    from datcom_py.geometry.airfoils import section_from_coordinates, section_from_designation
-
-    card = next((s for s in case.sections if s.component == letter), None)
-    if card is not None:
-        if card.series.upper() == "S":
-            raise UnsupportedConfiguration("supersonic (NACA-S) section cards are not implemented yet")
-        return section_from_designation(card.text or f"NACA-{letter}-{card.series}-{card.designation}")
-    values = case.namelists.get(characteristics, {})
-    if "XCORD" not in values:
-        raise UnsupportedConfiguration(f"{characteristics} without coordinates (section characteristics "
-                                       "given directly) is not implemented yet")
-    x = [v for v in values["XCORD"] if not math.isnan(v)]
-    n = int(round(_number(case, characteristics, "NPTS", len(x))))
-    leri = _number(case, characteristics, "LERI")
-
-    def arr(name):
-        return np.asarray(values[name][:n], dtype=float)
-
-    if _number(case, characteristics, "TYPEIN", 1.0) == 2.0:
-        mean = arr("MEAN" if "MEAN" in values else "YUPPER")
-        thick = arr("THICK" if "THICK" in values else "YLOWER")
-        return section_from_coordinates(x[:n], mean=mean, thickness=thick, le_radius=leri)
-    return section_from_coordinates(x[:n], upper=arr("YUPPER"), lower=arr("YLOWER"), le_radius=leri)
-
-
 def reference_chord(planform) -> float:
     """SECI's chord [ft] for the section Reynolds number."""
-    from datcom_py.methods.classical.section import section_reference_chord
-
     return section_reference_chord(root_chord=planform.chord_root, tip_chord=planform.chord_tip,
                                    semi_span=planform.semi_span,
                                    exposed_semi_span=planform.semi_span_exposed,
@@ -132,8 +100,6 @@ def _section_data(section, characteristics, slope, clmax):
     """The section module's values for the wing methods. The station of
     maximum thickness is rounded to 1e-6: the stations carry single-precision
     residue (0.29999998 for 0.30) and the drag form factor switches at 0.30."""
-    from datcom_py.methods.classical.wing import SectionData
-
     return SectionData(lift_slope_per_deg=slope.lift_slope, zero_lift_deg=characteristics.zero_lift_angle_deg,
                        cm0=characteristics.cm0, thickness_ratio=characteristics.thickness_ratio,
                        thickness_station=round(float(section.thickness_position), 6),
@@ -150,15 +116,6 @@ def surface_reference(case, planform) -> dict[str, float]:
             "XCG": _number(case, "SYNTHS", "XCG", 0.0), "ZCG": _number(case, "SYNTHS", "ZCG", 0.0)}
 
 
-def not_computed_note(missing: dict[str, str]) -> list[str]:
-    """A marked line under the table naming the columns printed blank
-    because datcom-py lacks their method (DATCOM has one)."""
-    if not missing:
-        return []
-    reasons = "; ".join(sorted(set(missing.values()))).replace("§", "SECTION ").upper()
-    return [f"0*** DATCOM-PY: {', '.join(missing)} NOT COMPUTED ({reasons})"]
-
-
 def _element(case, namelist: str, name: str, index: int):
     value = case.get(namelist, name)
     if isinstance(value, tuple):
@@ -173,8 +130,6 @@ def given_section_data(case, namelist: str, point, transonic_case: bool):
     section module, no section page), through the wing methods' reader
     (``wing.section_from_namelist``) for the point's Mach number; a value the
     reader needs and the deck lacks makes the point unsupported."""
-    from datcom_py.methods.classical.wing import section_from_namelist
-
     values = dict(case.namelists.get(namelist, {}))
     absent = [n for n in ("CLALPA", "TOVC", "DELTAY") if values.get(n) is None]
     clalpa = values.get("CLALPA")
@@ -191,8 +146,6 @@ def last_mach_zero_lift(section, machs_reynolds, slopes, base) -> float:
     """The section zero-lift angle the wing methods receive (WGIN(10)): the
     last Mach number's value of the section module's iteration
     (``section.last_mach_zero_lift_angle``), from the page's M = 0 value."""
-    from datcom_py.methods.classical.section import last_mach_zero_lift_angle
-
     return last_mach_zero_lift_angle(section, machs_reynolds, slopes, base.zero_lift_angle_deg)
 
 
@@ -227,8 +180,6 @@ def transonic_case(flight) -> bool:
 def given_over_theory(case, characteristics_nl: str, flight, point, data):
     """The values given in the characteristics namelist replace the section
     module's (``wing.with_given_characteristics``, routine SECO)."""
-    from datcom_py.methods.classical.wing import given_characteristics, with_given_characteristics
-
     values = dict(case.namelists.get(characteristics_nl, {}))
     if not given_characteristics(values):
         return data
@@ -240,8 +191,6 @@ def theory_sections(case, planform, flight, characteristics_nl: str, letter: str
     """The section module's page and a point -> SectionData function (NACA
     card or coordinates); raises UnsupportedConfiguration for a point whose
     Mach number is beyond the section's crest-critical one."""
-    from datcom_py.methods.classical.section import section_characteristics, section_clmax
-
     section = deck_section(case, characteristics_nl, letter)
     chord = reference_chord(planform)
     machs = mach_reynolds(flight, case)
@@ -275,7 +224,6 @@ def theory_sections(case, planform, flight, characteristics_nl: str, letter: str
     data.transonic_section = (float(base.lift_slope_m0), float(section.thickness_ratio))
     pages = [section_page(name, base, per_mach)]
     if case.part or section.designation is None:  # the contour first: PART, or user coordinates
-        from datcom_py.engine.surface_part import coordinates_page
 
         pages.insert(0, coordinates_page(name, section))
     return pages, data
@@ -298,8 +246,6 @@ def surface_setup(case, flight, config: str):
     """What every flight point of a surface shares: (pages printed before
     the results, planform, point -> SectionData, reference values, drag
     options)."""
-    from datcom_py.geometry.planform import Planform
-
     planform_nl, characteristics_nl, letter, apex, incidence, name = SURFACES[config]
     planform = Planform.from_namelist(dict(case.namelists[planform_nl]))
     given = (case.has(characteristics_nl) and "XCORD" not in case.namelists[characteristics_nl]
@@ -322,8 +268,6 @@ def surface_result(case, flight, config: str, point, planform, data, ref, option
     (``supersonic_surface_result``), or transonic for a wing alone
     (``transonic_surface_result``); raises UnsupportedConfiguration
     beyond."""
-    from datcom_py.methods.classical.wing import wing_alone
-
     _, _, _, apex, incidence, name = SURFACES[config]
     if flight.regime(point.mach) == "supersonic" and (config == "WING ALONE" or not with_body):
         return supersonic_surface_result(case, config, point, planform, data, ref, options, flight.alpha_deg)
@@ -354,8 +298,6 @@ def supersonic_surface_result(case, config, point, planform, data, ref, options,
     section's delta-y and leading-edge radius from the characteristics
     namelist when given there, else from the section module; TCEFF,
     KSHARP, XAC(i) and LERO from it when given."""
-    from datcom_py.methods.classical.wing_supersonic import supersonic_wing_alone
-
     _, characteristics, letter, apex, incidence, name = SURFACES[config]
     values = case.namelists.get(characteristics, {})
     if values.get("DELTAY") is not None and "XCORD" not in values \
@@ -378,8 +320,6 @@ def transonic_surface_result(case, point, flight, planform, data, ref, options):
     """The transonic wing methods at one point (``wing_transonic``): the
     section's CLAMO and t/c from the section module, its x_t/c from the
     point's section data ($WGSCHR characteristics: not yet)."""
-    from datcom_py.methods.classical.wing_transonic import transonic_wing_alone
-
     inputs = getattr(data, "transonic_section", None)
     if inputs is None:
         raise UnsupportedConfiguration("transonic wing methods with $WGSCHR characteristics given directly "
@@ -393,7 +333,7 @@ def transonic_surface_result(case, point, flight, planform, data, ref, options):
                                 with_body=case.has("BODY"), **options)
 
 
-def surface_static_page(result, flight, case, common, static_block) -> Page:
+def surface_static_page(result, flight, case, common) -> Page:
     """The static page of a surface result; a column whose method we lack
     prints blank (DATCOM has one) with a marked note."""
     columns = dict(result.columns)
@@ -407,10 +347,8 @@ def surface_static_page(result, flight, case, common, static_block) -> Page:
     return Page(kind="static", blocks=[block], notes=notes, **common)
 
 
-def surface_alone_pages(case, flight, config: str, helpers) -> tuple[list[Page], list[str]]:
-    """Section page, then per flight point the static page or an error page.
-    ``helpers``: the engine's (static_block, condition_cells, error_page, single)."""
-    static_block, condition_cells, error_page, single = helpers
+def surface_alone_pages(case, flight, config: str) -> tuple[list[Page], list[str]]:
+    """Section page, then per flight point the static page or an error page."""
     apex = SURFACES[config][3]
     pages, planform, data, ref, options = surface_setup(case, flight, config)
     errors = []
@@ -425,18 +363,14 @@ def surface_alone_pages(case, flight, config: str, helpers) -> tuple[list[Page],
             errors.append(message)
             pages.append(error_page(point, config, case.caseid, message))
             continue
-        pages.append(surface_static_page(result, flight, case, common, static_block))
+        pages.append(surface_static_page(result, flight, case, common))
         if case.damp:  # the DYNAMIC DERIVATIVES page (engine.dynamic)
-            from datcom_py.engine.dynamic import surface_dynamic
             pages += surface_dynamic(case, flight, config, point, planform, data, ref, result, common)
         if config == "WING ALONE":
-            from datcom_py.engine.flaps import symmetric_flap_pages
-
             pages += symmetric_flap_pages(case, flight, point, planform, data, result, ref, common, flap_state)
         if case.part and planform.kind == "curved":
             pages.append(Page(kind="note", notes=[PART_TWO_PANEL_NOTE]))
         elif case.part or flight.regime(point.mach) == "transonic":  # the Fortran's transonic auxiliary page too
-            from datcom_py.engine.surface_part import panel_friction, planform_page
 
             panel_cf = panel_friction(planform, point, options) if planform.kind != "straight" else None
             pages.append(planform_page(planform, xw=_number(case, "SYNTHS", apex, 0.0), xcg=ref["XCG"],

@@ -21,6 +21,7 @@ import re
 
 import numpy as np
 
+from datcom_py.methods.classical.wing_drag import two_panel_skin_friction
 from datcom_py.results import Block, Cell, Flag, Page
 
 COORDINATE_COLUMNS = ("UPPER ABSCISSA", "UPPER ORDINATE", "LOWER ABSCISSA", "LOWER ORDINATE",
@@ -106,6 +107,4 @@ def planform_page(planform, *, xw: float, xcg: float, cd0: float, cf: float, pan
 def panel_friction(planform, point, options) -> tuple[float, float]:
     """The exposed inboard and outboard panels' Cf at a flight point;
     ``options`` the wing methods' drag options (``roughness_in``)."""
-    from datcom_py.methods.classical.wing_drag import two_panel_skin_friction
-
     return two_panel_skin_friction(planform, mach=point.mach, reynolds_per_ft=point.reynolds_per_ft, **options)

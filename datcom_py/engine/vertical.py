@@ -22,10 +22,21 @@ section, VF section, then per Mach number VT and VF).
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
+from datcom_py.engine.dynamic import vertical_tail_alone_dynamic
+from datcom_py.engine.surface import theory_sections
+from datcom_py.engine.surface_part import planform_page
+from datcom_py.engine.pages import condition_cells, error_page, single, static_block
 from datcom_py.errors import UnsupportedConfiguration
+from datcom_py.geometry.body import BodyGeometry
+from datcom_py.geometry.planform import Planform
+from datcom_py.methods.classical.tail_vertical import (HorizontalTailOnFin, fin_placement, sidewash_factor,
+                                                       vertical_tail_sideslip)
+from datcom_py.methods.classical.vertical_alone import (VerticalTailAlone, panel_geometry,
+                                                        vertical_tail_alone, vertical_tail_zero_lift_drag)
 from datcom_py.results import Cell, Flag, Page
 
 # panel -> (planform namelist, characteristics namelist, section card letter)
@@ -113,9 +124,6 @@ def _number_in(values, name: str, default: float) -> float:
 def vertical_setup(case, flight, name: str = "VERTICAL TAIL"):
     """(pages before the results, planform, point -> (cla, t/c, x/c)) of
     the panel ``name`` (a key of PANELS)."""
-    from datcom_py.engine.surface import theory_sections
-    from datcom_py.geometry.planform import Planform
-
     planform_nl, characteristics_nl, letter = PANELS[name]
     if _number(case, planform_nl, "SSPNE") is None:  # the Fortran then prints NaN (observed)
         raise UnsupportedConfiguration(f"{planform_nl} without SSPNE: DATCOM gives the panel no exposed span")
@@ -170,10 +178,6 @@ def part_page(case, name: str, planform, result, ref, common) -> Page:
     the two-panel layout only). The Fortran's single-precision area
     17.414999 prints 0.1741E+02 where ours, 17.415, prints 0.1742E+02. Checked with the Fortran on
     fixtures/dcm/vtail/vtail_part (XCG relative to the MAC -14.14 ft)."""
-    from dataclasses import replace
-
-    from datcom_py.engine.surface_part import planform_page
-
     apex, height = ("XV", "ZV") if name == "VERTICAL TAIL" else ("XVF", "ZVF")
     page = planform_page(planform, xw=_number(case, "SYNTHS", apex, default=0.0), xcg=ref["XCG"],
                          cd0=result.cd, cf=result.cf, **{**common, "configuration": name})
@@ -183,12 +187,11 @@ def part_page(case, name: str, planform, result, ref, common) -> Page:
     return replace(page, blocks=[replace(page.blocks[0], rows=[tuple(theoretical), tuple(exposed)])])
 
 
-def panel_pages(case, flight, point, name: str, planform, section, ref, common, static_block,
-                slopes=None) -> list[Page]:
+def panel_pages(case, flight, point, name: str, planform, section, ref, common, slopes=None) -> list[Page]:
     """The static page of panel ``name`` at one subsonic flight point, its
     dynamic page with DAMP, and its PART page when the case has a PART
     card; ``slopes`` collects each panel's CYB for the next panel's page."""
-    page, result = panel_page(case, flight, point, name, planform, section, ref, common, static_block)
+    page, result = panel_page(case, flight, point, name, planform, section, ref, common)
     slopes = {} if slopes is None else slopes
     pages = [page] + dynamic_pages(case, flight, point, name, result, ref, common,
                                    slopes.get("VERTICAL TAIL"))
@@ -207,7 +210,6 @@ def dynamic_pages(case, flight, point, name: str, result, ref, common, tail_cyb=
     note for a ventral fin alone."""
     if not case.damp:
         return []
-    from datcom_py.engine.dynamic import vertical_tail_alone_dynamic
 
     if name == "VERTICAL TAIL":
         tail_cyb = None
@@ -217,11 +219,9 @@ def dynamic_pages(case, flight, point, name: str, result, ref, common, tail_cyb=
                                        clp_side_force_slope=tail_cyb)
 
 
-def panel_page(case, flight, point, name: str, planform, section, ref, common, static_block):
+def panel_page(case, flight, point, name: str, planform, section, ref, common):
     """(the static page of panel ``name`` at one subsonic flight point, the
     method's result)."""
-    from datcom_py.methods.classical.vertical_alone import vertical_tail_alone
-
     roughness = _number(case, "OPTINS", "ROUGFC")
     options = {"roughness_in": roughness} if roughness and roughness > 1e-10 else {}
     cla, thickness, station = section(point)
@@ -234,7 +234,7 @@ def panel_page(case, flight, point, name: str, planform, section, ref, common, s
     return Page(kind="static", blocks=[block], **{**common, "configuration": name}), result
 
 
-def transonic_pages(case, flight, point, panels, ref, common, static_block) -> list[Page]:
+def transonic_pages(case, flight, point, panels, ref, common) -> list[Page]:
     """A transonic point of one panel alone: the static page with no method
     for CD, CA, CYB, CNB, CLB and the zero lift columns, then the auxiliary
     page the Fortran's transonic path always prints (DOL2: no wing or
@@ -243,8 +243,6 @@ def transonic_pages(case, flight, point, panels, ref, common, static_block) -> l
     (fixtures/dcm/vtail/vtail_007) and TYPE 0 (example 3's fin). Both
     panels together share one auxiliary page (not covered), and a panel
     without TYPE = 1 prints its inboard/outboard rows (not covered)."""
-    from dataclasses import replace
-
     if len(panels) != 1:
         raise UnsupportedConfiguration("the transonic auxiliary page of a vertical tail with a ventral fin "
                                        "is not implemented yet")
@@ -274,13 +272,11 @@ class _NoMethod:
         self.clb = clb
 
 
-def vertical_tail_alone_pages(case, flight, helpers) -> tuple[list[Page], list[str]]:
+def vertical_tail_alone_pages(case, flight) -> tuple[list[Page], list[str]]:
     """The section pages (NACA-V/-F card or coordinates), then per flight
     point the VERTICAL TAIL and VENTRAL FIN static pages of the panels the
     case has (``transonic_pages`` between STMACH and TSMACH), or an error
-    page (supersonic).
-    ``helpers``: the engine's (static_block, condition_cells, error_page, single)."""
-    static_block, condition_cells, error_page, single = helpers
+    page (supersonic)."""
     ref = vertical_reference(case)
     names = [name for name, (nl, _, _) in PANELS.items() if case.has(nl)]
     pages, panels = [], []
@@ -298,14 +294,14 @@ def vertical_tail_alone_pages(case, flight, helpers) -> tuple[list[Page], list[s
         try:
             regime = flight.regime(point.mach)
             if regime == "transonic":
-                computed = transonic_pages(case, flight, point, panels, ref, common, static_block)
+                computed = transonic_pages(case, flight, point, panels, ref, common)
             elif regime != "subsonic":
                 raise UnsupportedConfiguration(f"{regime} vertical tail methods are not implemented yet")
             else:
                 slopes: dict = {}
                 computed = [page for name, planform, section in panels
                             for page in panel_pages(case, flight, point, name, planform, section, ref, common,
-                                                    static_block, slopes)]
+                                                    slopes)]
         except (UnsupportedConfiguration, ValueError) as exc:
             message = f"MACH {point.mach:.3f}: {exc}"
             errors.append(message)
@@ -318,8 +314,6 @@ def vertical_tail_alone_pages(case, flight, helpers) -> tuple[list[Page], list[s
 def _body_depth(case) -> float:
     """STB(59) of routine M29O35: the body's largest depth, max(ZU - ZL)
     when $BODY gives ZU, else twice its largest radius [ft]."""
-    from datcom_py.geometry.body import BodyGeometry
-
     body = BodyGeometry.from_namelist(dict(case.namelists["BODY"]))
     if body.zu is not None:
         lower = body.zl if body.zl is not None else np.zeros_like(body.zu)
@@ -331,9 +325,6 @@ def _horizontal_on_fin(case, fin, xv: float):
     """The horizontal tail as Fig. 5.3.1.1-22B/C see it (SUBLAT, M29O35):
     None without $HTPLNF or with ZH < 0; its height ZH corrected for the
     tail incidence, x_H/c_v (``fin_placement``) and its theoretical area."""
-    from datcom_py.geometry.planform import Planform
-    from datcom_py.methods.classical.tail_vertical import HorizontalTailOnFin
-
     zh = _number(case, "SYNTHS", "ZH", default=0.0)
     if not case.has("HTPLNF") or zh < 0.0:
         return None, None, None
@@ -352,10 +343,6 @@ def configuration_sideslip_inputs(case):
     A(120)), z_w = -ZW + c_r/4 sin(ALIW) over the body depth (STB(4),
     STB(59)), the panel's arm and height (``tail_vertical.fin_placement``).
     Reference: USAF DATCOM §5.3.1.1 Eqs. 5.3.1.1-b, -c; Fortran SUBLAT."""
-    from datcom_py.geometry.planform import Planform
-    from datcom_py.methods.classical.tail_vertical import HorizontalTailOnFin, fin_placement, sidewash_factor
-    from datcom_py.methods.classical.vertical_alone import panel_geometry
-
     if not (case.has("WGPLNF") and case.has("BODY")):
         raise UnsupportedConfiguration("the vertical tail in a configuration needs a wing and a body")
     wing = Planform.from_namelist(dict(case.namelists["WGPLNF"]))
@@ -381,15 +368,11 @@ def configuration_sideslip_inputs(case):
     return panel_geometry(fin, arm=place.arm, height=place.height), sidewash, horizontal, fin
 
 
-def vertical_tail_configuration_page(case, flight, point, section, helpers) -> Page:
+def vertical_tail_configuration_page(case, flight, point, section) -> Page:
     """The VERTICAL TAIL page DATCOM prints for a vertical tail in a BUILD
     case with a wing and a body (its CYB, CNB, CLB in the presence of the
     wing-body, SUBLAT; its CD from VTDRAG) at one subsonic point.
     ``section``: point -> (cla, t/c, x/c) as from ``vertical_setup``."""
-    from datcom_py.methods.classical.tail_vertical import vertical_tail_sideslip
-    from datcom_py.methods.classical.vertical_alone import VerticalTailAlone, vertical_tail_zero_lift_drag
-
-    static_block, condition_cells, _, single = helpers
     ref = vertical_reference(case)
     geometry, sidewash, horizontal, fin = configuration_sideslip_inputs(case)
     cla, thickness, station = section(point)

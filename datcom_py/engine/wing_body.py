@@ -27,7 +27,26 @@ import math
 
 import numpy as np
 
+from datcom_py.engine import wing_body_cranked as cranked
+from datcom_py.engine import surface
+from datcom_py.engine.dynamic import wing_body_dynamic_pages
+from datcom_py.engine.flaps import symmetric_flap_pages
+from datcom_py.engine.body import body_point
+from datcom_py.engine.pages import (condition_cells, error_page, not_computed_note, part_cells, single,
+                                    static_block)
+from datcom_py.engine.surface_part import planform_page
+from datcom_py.engine.wing_body_cranked import is_two_panel, part_page, transonic_pages, two_panel_clb_column
+from datcom_py.engine.wing_body_supersonic import supersonic_combined_page
 from datcom_py.errors import UnsupportedConfiguration
+from datcom_py.geometry.body import BodyGeometry
+from datcom_py.methods.classical import (wing_body_drag as drag, wing_body_geometry as wbg,
+                                         wing_body_lateral as lat, wing_body_transonic as wbt,
+                                         wing_lateral as wl, wing_transonic_moment as wtm)
+from datcom_py.methods.classical.wing_body import BodyAlone, WingAlone, wing_body
+from datcom_py.methods.classical.wing_body_lateral import WingRollTerms
+from datcom_py.methods.classical.wing_body_moment import carryover_center_of_pressure
+from datcom_py.methods.classical.wing_body_transonic import zero_lift_moment_regression
+from datcom_py.methods.classical.wing_lateral import effective_dihedral
 from datcom_py.results import Cell, Flag, Page
 
 # namelists of a plain wing-body case; any other one adds pages we do not make
@@ -65,8 +84,6 @@ def _check_planform(planform, two_panel: bool = True) -> None:
 
 def _wing_inputs(result, n: int):
     """WingAlone from the wing-alone result (WING(21..), D(20), D(36..), B(47), B(49))."""
-    from datcom_py.methods.classical.wing_body import WingAlone
-
     def values(name):
         v, f = result.columns[name]
         return np.where(np.asarray(f) == int(Flag.VALUE), np.asarray(v, float), np.nan)
@@ -82,8 +99,6 @@ def _wing_inputs(result, n: int):
 def _body_inputs(result, numbers):
     """BodyAlone from the body-alone result: friction and form drag is the
     zero-lift drag less the base drag (BD(59), BD(60)); CD - CD0 over alpha."""
-    from datcom_py.methods.classical.wing_body import BodyAlone
-
     def values(name):
         v, f = result.columns[name]
         return np.where(np.asarray(f) == int(Flag.VALUE), np.asarray(v, float), np.nan)
@@ -101,8 +116,6 @@ def _regression(case, geometry, exposed, numbers, camber, mac, point, alpha, sec
     section's (maximum camber, design CL) (WGIN(93), WGIN(94)), None for
     characteristics given in $WGSCHR: then only a gate that fails on the
     other parameters is decided."""
-    from datcom_py.methods.classical import wing_body_drag as drag
-
     diameter = 2.0 * (geometry.semispan - geometry.exposed_semispan)
     nose, after = drag.regression_length_ratios(
         xw=geometry.xw, root_chord=_value(case, names[0], "CHRDR"), body_diameter=diameter,
@@ -136,9 +149,6 @@ def _value(case, namelist, name, default=None):
 
 
 def _geometry(case, body, planform=None, names=WING_NAMES):
-    from datcom_py.engine import wing_body_cranked as cranked
-    from datcom_py.methods.classical import wing_body_geometry as wbg
-
     if planform is not None and cranked.is_two_panel(planform):
         y = lambda name: _value(case, "SYNTHS", name, 0.0)  # noqa: E731
         geometry = cranked.two_panel_geometry(planform, xw=y("XW"), zw=y("ZW"), incidence_deg=y("ALIW"))
@@ -160,9 +170,6 @@ def wing_roll_terms(planform, wing_result, mach: float):
     the wing page itself uses (``wing_lateral.roll_chart_terms``, Figs.
     5.1.2.1-27, -28a, -28b, -30b). None where the wing-body method does not
     take this form (A < 1, SSPNDD > 0, no wing CLB)."""
-    from datcom_py.methods.classical import wing_lateral as wl
-    from datcom_py.methods.classical.wing_body_lateral import WingRollTerms
-
     if planform.aspect_ratio < 1.0 or planform.semi_span_dihedral_break > 0.0 or "CLB" not in wing_result.columns:
         return None
     terms = wl.roll_chart_terms(planform, mach)
@@ -177,9 +184,6 @@ def _lateral_columns(columns, body_result, wing_result, setup, ref, point, n):
     """CYB and CNB of the wing-body on the first row, CLB on every row
     (DATCOM §5.2.1.1, §5.2.3.1, §5.2.2.1; Fortran SUBLAT): returns the
     columns not computed, with the reason."""
-    from datcom_py.methods.classical import wing_body_lateral as lat
-    from datcom_py.methods.classical.wing_lateral import effective_dihedral
-
     body, planform, _, _, geometry, _, numbers = setup
     diameter = 2.0 * (geometry.semispan - geometry.exposed_semispan)
     dihedral = effective_dihedral(planform)
@@ -194,7 +198,6 @@ def _lateral_columns(columns, body_result, wing_result, setup, ref, point, n):
     for name, value in (("CYB", cyb), ("CNB", cnb)):
         columns[name] = (np.where(first, value, np.nan), np.where(first, int(Flag.VALUE), int(Flag.BLANK)))
     if planform.kind != "straight":  # SUBLAT's two-panel sum
-        from datcom_py.engine.wing_body_cranked import two_panel_clb_column
 
         columns["CLB"] = two_panel_clb_column(columns["CL"][0], planform, geometry, point=point, ref=ref)
         return {}
@@ -221,8 +224,6 @@ def wing_body_columns(case, flight, point, wing_result, body_result, setup,
     wing-body geometry, exposed planform, body numbers) as
     ``wing_body_pages`` builds it (``wing_body_setup``); ``names``
     TAIL_NAMES for the horizontal tail on the body (BODY-HORIZONTAL TAIL)."""
-    from datcom_py.methods.classical.wing_body import wing_body
-
     body, planform, data, ref, geometry, exposed, numbers = setup
     n = len(flight.alpha_deg)
     section = data(point)
@@ -241,25 +242,18 @@ def wing_body_columns(case, flight, point, wing_result, body_result, setup,
     return columns, missing
 
 
-def _combined_page(case, flight, point, wing_result, body_result, setup, common, static_block) -> Page:
+def _combined_page(case, flight, point, wing_result, body_result, setup, common) -> Page:
     """The WING-BODY static page of one flight point."""
-    from datcom_py.engine.surface import not_computed_note
-
     columns, missing = wing_body_columns(case, flight, point, wing_result, body_result, setup)
     block = static_block(columns, flight.alpha_deg, flight.alpha_given, case.deriv)
     return Page(kind="static", blocks=[block], notes=not_computed_note(missing), **common)
 
 
-def _transonic_combined_page(case, flight, point, wing_result, body_result, setup, common, static_block) -> Page:
+def _transonic_combined_page(case, flight, point, wing_result, body_result, setup, common) -> Page:
     """The WING-BODY page at a transonic point (``wing_body_transonic``:
     CL, CLA; CD0, CN, CA, CYB, CNB on the first row, or CD(alpha) where the
     drag regression's gate admits the wing-body, TRANCD's call of the
     subsonic WBCD regression); CMA and CLB not computed (marked note)."""
-    from datcom_py.engine.surface import not_computed_note
-    from datcom_py.methods.classical import wing_body_lateral as lat
-    from datcom_py.methods.classical import wing_body_transonic as wbt
-    from datcom_py.methods.classical.wing_lateral import effective_dihedral
-
     body, planform, data, ref, geometry, exposed, numbers = setup
     if body.zu is not None or body.zl is not None:
         raise UnsupportedConfiguration("transonic wing-body with a cambered body is not implemented yet")
@@ -301,8 +295,6 @@ def _transonic_cm0(case, point, planform, body, numbers, data):
     inputs (``wing_body_transonic.zero_lift_moment_regression``): lengths
     over the body diameter at the wing, the maximum body diameter for the
     wing height and d/b; None outside the regression's gate."""
-    from datcom_py.methods.classical.wing_body_transonic import zero_lift_moment_regression
-
     camber = _regression_camber(data)
     if camber is None:
         return None
@@ -334,9 +326,6 @@ def _transonic_moment_slope(case, point, wing_result, body_result, setup, factor
     """Wing-body CMA at a transonic point (``wing_transonic_moment``): the
     wing's x_ac (TRANCM), the carry-over's between M 0.6 (WBCM1, the
     subsonic method at beta 0.8) and 1.4 (WBTRAN), the body's CMA/CLA."""
-    from datcom_py.methods.classical import wing_transonic_moment as wtm
-    from datcom_py.methods.classical.wing_body_moment import carryover_center_of_pressure
-
     body, planform, _, ref, geometry, _, _ = setup
     cbarr, root = ref["CBARR"], planform.chord_root_exposed
     diameter = 2.0 * (geometry.semispan - geometry.exposed_semispan)
@@ -365,14 +354,11 @@ def transonic_auxiliary_page(case, planform, body_result, ref, common, wing_resu
     exposed wing's zero-lift drag and friction coefficient come from the
     transonic wing methods, which are not implemented: left blank and
     marked (TRANSONIC_AUX_NOTE); the other auxiliary pages are not made."""
-    from datcom_py.engine import _part_cells
-    from datcom_py.engine.surface_part import planform_page
-
     wing = wing_result.scalars if wing_result is not None else {}
     page = planform_page(planform, xw=_value(case, "SYNTHS", "XW", 0.0), xcg=ref["XCG"], cd0=wing.get("CD0"),
                          cf=wing.get("CF"), **common)
     page.title = "wing-body"
-    page.scalars.update(_part_cells(body_result.properties))
+    page.scalars.update(part_cells(body_result.properties))
     page.notes = [TRANSONIC_AUX_NOTE]
     return page
 
@@ -380,19 +366,15 @@ def transonic_auxiliary_page(case, planform, body_result, ref, common, wing_resu
 def _two_panel_transonic(case, flight, planform, point) -> bool:
     """A cranked or double-delta wing at a transonic point (without DAMP,
     whose pages are not made): ``wing_body_cranked``."""
-    from datcom_py.engine.wing_body_cranked import is_two_panel
-
     return is_two_panel(planform) and flight.regime(point.mach) == "transonic" and not case.damp
 
 
-def combined_page(case, flight, point, wing_result, body_result, setup, common, static_block) -> Page:
+def combined_page(case, flight, point, wing_result, body_result, setup, common) -> Page:
     """The WING-BODY static page of one flight point, by the point's regime
     (subsonic build-up, ``_transonic_combined_page``, ``supersonic_combined_page``)."""
-    from datcom_py.engine.wing_body_supersonic import supersonic_combined_page
-
     combine = {"supersonic": supersonic_combined_page,
                "transonic": _transonic_combined_page}.get(flight.regime(point.mach), _combined_page)
-    return combine(case, flight, point, wing_result, body_result, setup, common, static_block)
+    return combine(case, flight, point, wing_result, body_result, setup, common)
 
 
 def wing_body_setup(case, flight, plain_namelists=PLAIN_NAMELISTS, names=WING_NAMES, *, two_panel: bool = True):
@@ -402,9 +384,6 @@ def wing_body_setup(case, flight, plain_namelists=PLAIN_NAMELISTS, names=WING_NA
     body numbers)). Raises UnsupportedConfiguration for a namelist outside
     ``plain_namelists`` or a wing that is not straight-tapered (or, with
     ``two_panel``, cranked or double-delta: ``engine.wing_body_cranked``)."""
-    from datcom_py.engine import surface
-    from datcom_py.geometry.body import BodyGeometry
-
     _check_supported(case, plain_namelists)
     pages, planform, data, ref, options = surface.surface_setup(case, flight, names[5])
     _check_planform(planform, two_panel)
@@ -413,16 +392,10 @@ def wing_body_setup(case, flight, plain_namelists=PLAIN_NAMELISTS, names=WING_NA
     return pages, options, (body, planform, data, ref, geometry, exposed, numbers)
 
 
-def wing_body_pages(case, flight, helpers, body_point) -> tuple[list[Page], list[str]]:
+def wing_body_pages(case, flight) -> tuple[list[Page], list[str]]:
     """The section page, then per flight point (BUILD: BODY ALONE and WING
     ALONE pages, then) the WING-BODY page, or an error page for a point the
-    methods do not cover. ``helpers``: the engine's (static_block,
-    condition_cells, error_page, single); ``body_point(case, body, point,
-    flight, ref)`` the engine's body-alone result at one point."""
-    from datcom_py.engine import surface
-    from datcom_py.engine.flaps import symmetric_flap_pages
-
-    static_block, condition_cells, error_page, single = helpers
+    methods do not cover."""
     pages, options, setup = wing_body_setup(case, flight)
     body, planform, data, ref = setup[:4]
     errors = []
@@ -435,16 +408,12 @@ def wing_body_pages(case, flight, helpers, body_point) -> tuple[list[Page], list
         try:
             body_result = body_point(case, body, point, flight, ref)
             if _two_panel_transonic(case, flight, planform, point):
-                from datcom_py.engine.wing_body_cranked import transonic_pages
-
-                pages.extend(transonic_pages(case, flight, point, body_result, setup, options, common("WING-BODY"),
-                                             static_block))
+                pages.extend(transonic_pages(case, flight, point, body_result, setup, options, common("WING-BODY")))
                 continue
             wing_result = surface.surface_result(case, flight, "WING ALONE", point, planform, data, ref,
                                                  options, with_body=True)
             transonic = flight.regime(point.mach) == "transonic"
-            combined = combined_page(case, flight, point, wing_result, body_result, setup, common("WING-BODY"),
-                                     static_block)
+            combined = combined_page(case, flight, point, wing_result, body_result, setup, common("WING-BODY"))
         except (UnsupportedConfiguration, NotImplementedError, ValueError) as exc:
             message = f"MACH {point.mach:.3f}: {exc}"
             errors.append(message)
@@ -454,7 +423,6 @@ def wing_body_pages(case, flight, helpers, body_point) -> tuple[list[Page], list
             continue
         dynamic = {}
         if case.damp:  # the DYNAMIC DERIVATIVES pages (engine.dynamic)
-            from datcom_py.engine.dynamic import wing_body_dynamic_pages
             dynamic = wing_body_dynamic_pages(case, flight, point, body, planform, data, ref,
                                               body_result, wing_result, common)
             pages += dynamic["before"]
@@ -463,8 +431,7 @@ def wing_body_pages(case, flight, helpers, body_point) -> tuple[list[Page], list
                 body_result.columns, flight.alpha_deg, flight.alpha_given, case.deriv)],
                 **common("BODY ALONE")))
             pages += dynamic.get("BODY ALONE", [])
-            pages.append(surface.surface_static_page(wing_result, flight, case, common("WING ALONE"),
-                                                     static_block))
+            pages.append(surface.surface_static_page(wing_result, flight, case, common("WING ALONE")))
             pages += dynamic.get("WING ALONE", [])
         pages.append(combined)
         pages += dynamic.get("WING-BODY", [])
@@ -474,8 +441,6 @@ def wing_body_pages(case, flight, helpers, body_point) -> tuple[list[Page], list
             pages.append(transonic_auxiliary_page(case, planform, body_result, ref, common("WING-BODY"),
                                                   wing_result))
         if case.part and planform.kind in ("straight", "cranked", "double-delta"):
-            from datcom_py.engine.wing_body_cranked import part_page
-
             pages.append(part_page(case, flight, point, body_result, wing_result, setup, options, common("WING-BODY")))
             if case.damp:
                 pages.append(Page(kind="note", notes=[PART_DAMP_NOTE]))

@@ -23,7 +23,17 @@ import math
 
 import numpy as np
 
+from datcom_py.charts import fortran_tables as tables
+from datcom_py.charts import load_chart
+from datcom_py.charts.fortran_tables import HOLD, LINEAR, PARABOLA, family_value, line_lookup
+from datcom_py.engine.pages import not_computed_note, part_cells, static_block
+from datcom_py.engine.surface_part import panel_friction, planform_page
+from datcom_py.methods.classical import wing_body_lateral as lat
 from datcom_py.methods.classical.wing_body_geometry import ExposedPlanform, WingBodyGeometry
+from datcom_py.methods.classical.wing_body_lift import body_vortex_factors, interference_factors
+from datcom_py.methods.classical.wing_body_moment import carryover_center_of_pressure
+from datcom_py.methods.classical.wing_lateral import effective_dihedral
+from datcom_py.results import Block, Cell, Flag, Page
 
 DEG_PER_RAD = 180.0 / math.pi
 _TAPERS = (0.0, 0.5, 1.0)
@@ -89,8 +99,6 @@ def panel_roll_terms(aspect: float, half_sweep_deg: float, taper: float, mach: f
     (Clb/CL)_A (Fig. 5.1.2.1-28b) of one panel, with the look-up end rules
     of SUBLAT label 1120. The wing-body sum takes the chart values whatever
     the panel's aspect ratio (the wing alone switches to -2/(3 A) below 1)."""
-    from datcom_py.charts.fortran_tables import HOLD, LINEAR, PARABOLA, family_value, line_lookup
-
     per_taper = [float(family_value(f"fig5_1_2_1_27_taper{int(round(t * 100)):03d}", abs(half_sweep_deg), aspect,
                                     (LINEAR, PARABOLA), (HOLD, PARABOLA))) for t in _TAPERS]
     sweep = float(line_lookup(taper, _TAPERS, per_taper, HOLD, HOLD))
@@ -134,10 +142,6 @@ def two_panel_clb_column(cl_wing_body, planform, geometry: WingBodyGeometry, *, 
     """The CLB column (values, flags) of a two-panel wing-body: K_f of Fig.
     5.2.2.1-26 at A / cos(L_c/2,exposed) and the tip mid-chord station
     (STB(8)), then ``two_panel_rolling_moment``."""
-    from datcom_py.methods.classical import wing_body_lateral as lat
-    from datcom_py.methods.classical.wing_lateral import effective_dihedral
-    from datcom_py.results import Flag
-
     kf = lat.fuselage_sweep_factor(aspect_ratio=geometry.aspect_ratio, cos_half_chord_sweep=geometry.cos_half_chord_sweep,
                                    nose_to_tip_mid_chord=geometry.nose_to_tip_mid_chord, span=2.0 * geometry.semispan)
     clb = two_panel_rolling_moment(cl_wing_body, planform, geometry, mach=point.mach, sref=ref["SREF"],
@@ -150,8 +154,6 @@ def two_panel_clb_column(cl_wing_body, planform, geometry: WingBodyGeometry, *, 
 def _no_method_columns(n: int) -> dict:
     """Every static column NDM on the first row (blank below), CLB NDM on
     every row: the wing-alone page of a transonic two-panel wing."""
-    from datcom_py.results import Flag
-
     first = np.where(np.arange(n) == 0, int(Flag.NDM), int(Flag.BLANK))
     columns = {name: (np.full(n, np.nan), first) for name in ("CD", "CL", "CM", "CN", "CA", "CLA", "CMA", "CYB", "CNB")}
     columns["CLB"] = (np.full(n, np.nan), np.full(n, int(Flag.NDM)))
@@ -168,9 +170,6 @@ def transonic_columns(body_result, body, geometry: WingBodyGeometry, numbers, *,
     with ``DUMP CASE`` on gen_cranked_006 at M 0.7), CYB and CNB the
     wing-body sideslip terms of SUBLAT, which leaves before the rolling
     moment when TRANSN (USAF DATCOM §5.2.1.1, §5.2.3.1)."""
-    from datcom_py.methods.classical import wing_body_lateral as lat
-    from datcom_py.results import Flag
-
     first = np.arange(n) == 0
     blank_after = np.where(first, int(Flag.NDM), int(Flag.BLANK))
     columns = {name: (np.full(n, np.nan), blank_after) for name in ("CL", "CM", "CN", "CA", "CLA", "CMA")}
@@ -202,7 +201,7 @@ TRANSONIC_PART_NOTE = ("0*** DATCOM-PY: TRANSONIC TWO-PANEL WING-BODY: THE CLA-B
                        "PART PAGES NOT PRINTED (THE FORTRAN PRINTS UNSET VALUES THERE)")
 
 
-def transonic_pages(case, flight, point, body_result, setup, options, common, static_block):
+def transonic_pages(case, flight, point, body_result, setup, options, common):
     """The WING-BODY page of a two-panel wing at a transonic point
     (``transonic_columns``; layout of ``shared/oracle-gen/gen_cranked_005``
     at M 0.77). ``setup``: the wing-body engine's (body, planform, data,
@@ -213,11 +212,7 @@ def transonic_pages(case, flight, point, body_result, setup, options, common, st
     transonic two-panel wing drag method); its next page, the CLA-B(W)
     line alone, holds unset values (1.000E-30) in the Fortran's report and
     is not made (TRANSONIC_PART_NOTE)."""
-    from datcom_py.engine import _part_cells
-    from datcom_py.engine.surface_part import planform_page
-    from datcom_py.results import Flag, Page
-
-    pages = [transonic_page(case, flight, point, body_result, setup, common, static_block)]
+    pages = [transonic_page(case, flight, point, body_result, setup, common)]
     if case.build:  # the body-alone page, then the wing's: no transonic two-panel method (gen_cranked_006 + BUILD)
         pages[:0] = [Page(kind="static", blocks=[static_block(body_result.columns, flight.alpha_deg, flight.alpha_given,
                                                              case.deriv)], **{**common, "configuration": "BODY ALONE"}),
@@ -229,18 +224,14 @@ def transonic_pages(case, flight, point, body_result, setup, options, common, st
         page = planform_page(planform, xw=geometry.xw, xcg=ref["XCG"], cd0=Flag.NA, cf=None,
                              panel_cf=(Flag.NA, Flag.NA), **common)
         page.title = "wing-body"
-        page.scalars.update(_part_cells(body_result.properties))
+        page.scalars.update(part_cells(body_result.properties))
         page.notes = [TRANSONIC_PART_NOTE]
         pages.append(page)
     return pages
 
 
-def transonic_page(case, flight, point, body_result, setup, common, static_block):
+def transonic_page(case, flight, point, body_result, setup, common):
     """The WING-BODY page of a two-panel wing at a transonic point."""
-    from datcom_py.engine.surface import not_computed_note
-    from datcom_py.methods.classical.wing_lateral import effective_dihedral
-    from datcom_py.results import Page
-
     body, planform, _, ref, geometry, _, numbers = setup
     columns, missing = transonic_columns(body_result, body, geometry, numbers, point=point, ref=ref,
                                          n=len(flight.alpha_deg), effective_dihedral_deg=effective_dihedral(planform))
@@ -255,9 +246,6 @@ def part_auxiliary_page(case, planform, body_result, wing_result, ref, options, 
     the wing's XCG line and its five BASIC PLANFORM PROPERTIES rows, with
     the exposed wing's zero-lift drag and the panels' friction
     coefficients (AXPRNT). The page that follows is ``carryover_page``."""
-    from datcom_py.engine import _part_cells
-    from datcom_py.engine.surface_part import panel_friction, planform_page
-
     xw = case.get("SYNTHS", "XW")
     xw = float(xw[0] if isinstance(xw, tuple) else xw) if xw is not None else 0.0
     two_panel = is_two_panel(planform)
@@ -265,7 +253,7 @@ def part_auxiliary_page(case, planform, body_result, wing_result, ref, options, 
                          cf=None if two_panel else float(wing_result.scalars["CF"]),
                          panel_cf=panel_friction(planform, point, options) if two_panel else None, **common)
     page.title = "wing-body"
-    page.scalars.update(_part_cells(body_result.properties))
+    page.scalars.update(part_cells(body_result.properties))
     page.notes = []
     return page
 
@@ -277,9 +265,6 @@ def _vortex_unset(alpha_deg, *, x_quarter_mac: float, body_max_radius: float) ->
     """Where BODOWG leaves Gamma/(2 pi alpha V r) unset (printed NDM): at
     |alpha| >= 6 deg when the vortex separation station of Fig.
     4.3.1.3-13a lies behind the wing's MAC quarter chord (x_d <= 0)."""
-    from datcom_py.charts import fortran_tables as tables
-    from datcom_py.charts import load_chart
-
     alpha = np.abs(np.asarray(alpha_deg, float))
     curve = load_chart("fig4_3_1_3_13a").curves[0]
     station = x_quarter_mac / body_max_radius
@@ -295,10 +280,6 @@ def carryover_page(flight, point, wing_result, setup, cbarr: float, common):
     interference factor IV-B(W) and strength Gamma/(2 pi alpha V r)
     (§4.3.1.3, BODOWG), NA for the tail columns. Layout of the Fortran's
     report for gen_cranked_001 with PART (``fixtures/dcm/cranked``)."""
-    from datcom_py.methods.classical.wing_body_lift import body_vortex_factors, interference_factors
-    from datcom_py.methods.classical.wing_body_moment import carryover_center_of_pressure
-    from datcom_py.results import Block, Cell, Flag, Page
-
     _, _, _, _, geometry, _, numbers = setup
     diameter = 2.0 * (geometry.semispan - geometry.exposed_semispan)
     factors = interference_factors(body_diameter=diameter, semispan=geometry.semispan,

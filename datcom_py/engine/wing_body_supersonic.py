@@ -10,8 +10,14 @@ import math
 
 import numpy as np
 
-from datcom_py.engine.wing_body import _value
+from datcom_py.charts.fortran_tables import slopes_at_nodes
+from datcom_py.engine.inputs import number as _value
+from datcom_py.engine.pages import static_block
 from datcom_py.errors import UnsupportedConfiguration
+from datcom_py.methods.classical import wing_body_lateral as lat, wing_supersonic_lateral as sup
+from datcom_py.methods.classical.body_supersonic import diameters
+from datcom_py.methods.classical.wing_body_supersonic import supersonic_wing_body, wing_body_cm0_regression
+from datcom_py.methods.classical.wing_lateral import effective_dihedral
 from datcom_py.results import Flag, Page
 
 
@@ -19,8 +25,6 @@ def _supersonic_cm0(case, point, setup):
     """WBCM0's inputs as SUPCM0 forms them (stations from the body nose;
     section thickness, leading-edge radius, camber and design lift of the
     wing's section), or None outside the regression's data base."""
-    from datcom_py.methods.classical.wing_body_supersonic import wing_body_cm0_regression
-
     body, planform, data, _, _, _, _ = setup
     section = data(point) if not case.has("WGSCHR") or "DELTAY" not in case.namelists["WGSCHR"] else None
     values = case.namelists.get("WGSCHR", {})
@@ -49,10 +53,6 @@ def _supersonic_cm0(case, point, setup):
 
 def _supersonic_lateral(case, point, wing_result, body_result, setup, n):
     """CYB, CNB (first row) and CLB of the supersonic wing-body (SUPLAT)."""
-    from datcom_py.methods.classical import wing_body_lateral as lat
-    from datcom_py.methods.classical import wing_supersonic_lateral as sup
-    from datcom_py.methods.classical.wing_lateral import effective_dihedral
-
     body, planform, _, ref, _, _, _ = setup
     incidence = _value(case, "SYNTHS", "ALIW", 1.0e-30)  # not given: the Fortran's UNUSED
     height = sup.wing_height(planform, zw=_value(case, "SYNTHS", "ZW", 0.0), incidence_deg=incidence)
@@ -76,9 +76,6 @@ def supersonic_wing_body_result(case, flight, point, wing_result, body_result, s
     """``methods.classical.wing_body_supersonic.supersonic_wing_body`` (the
     Fortran's SUPWB) on the supersonic wing-alone and body-alone results of
     one flight point; stations measured from the body nose."""
-    from datcom_py.methods.classical.body_supersonic import diameters
-    from datcom_py.methods.classical.wing_body_supersonic import supersonic_wing_body
-
     body, planform, _, ref, _, _, _ = setup
     if "CNA" not in body_result.details:  # e.g. the hypersonic body methods (HYPERS, METHOD 1)
         raise UnsupportedConfiguration(f"supersonic wing-body with the {body_result.regime} body methods "
@@ -106,12 +103,10 @@ def supersonic_wing_body_result(case, flight, point, wing_result, body_result, s
         incidence_deg=incidence)
 
 
-def supersonic_combined_page(case, flight, point, wing_result, body_result, setup, common, static_block) -> Page:
+def supersonic_combined_page(case, flight, point, wing_result, body_result, setup, common) -> Page:
     """The WING-BODY static page of a supersonic point; past the case's
     first Mach number, CM at the first angle is the CM0 regression's
     (WBCM0) when the configuration is inside its data base."""
-    from datcom_py.charts.fortran_tables import slopes_at_nodes
-
     n = len(flight.alpha_deg)
     result = supersonic_wing_body_result(case, flight, point, wing_result, body_result, setup)
     value = np.full(n, int(Flag.VALUE))

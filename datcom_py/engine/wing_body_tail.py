@@ -15,12 +15,9 @@ Reference: the Fortran's subsonic executive (lkampoli/DATCOM DIGITAL/
 datcom.f: WBAERO, M09O11 with DWASH and DYPRLS, WBTAIL, SUBLAT, VTDRAG,
 CNCA). Page layout checked on ``shared/oracle-gen/gen_wbhv_*`` (section
 pages of the wing, horizontal tail and vertical tail first, then per Mach
-number the configuration page with its downwash table). A point beyond
-the subsonic regime gets its marked error page. BUILD's component pages,
-PART's auxiliary pages and TRIM's pages are not made here: a marked note
-says so. With DAMP, the configuration's DYNAMIC DERIVATIVES page follows
-its static page (``engine.build_dynamic``, as in a BUILD deck), or a
-marked note where the dynamic methods stop.
+number the configuration page with its downwash table). The pages of a
+case as a whole (error pages beyond the subsonic regime, the dynamic and
+flap pages, the notes for pages not made) are ``engine.wing_body_tail_pages``'s.
 """
 
 from __future__ import annotations
@@ -30,7 +27,25 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from datcom_py.engine import surface
+from datcom_py.engine.body import body_point
+from datcom_py.engine.inputs import deck_section
+from datcom_py.engine.wing_body import PLAIN_NAMELISTS, TAIL_NAMES, wing_body_columns, wing_body_setup
 from datcom_py.errors import UnsupportedConfiguration
+from datcom_py.geometry.planform import Planform
+from datcom_py.methods.classical import tail_vertical as tv
+from datcom_py.methods.classical.downwash import downwash
+from datcom_py.methods.classical.downwash_geometry import downwash_wing, tail_position
+from datcom_py.methods.classical.section import section_characteristics
+from datcom_py.methods.classical.tail_horizontal import HorizontalTailGeometry, tail_arms
+from datcom_py.methods.classical.tail_vertical import HorizontalTailOnFin
+from datcom_py.methods.classical.wing import wing_alone
+from datcom_py.methods.classical.wing_body_lift import interference_factors
+from datcom_py.methods.classical.wing_body_tail import Component, Downwash, wing_body_tail
+from datcom_py.methods.classical.wing_drag import zero_lift_drag
+from datcom_py.methods.classical.wing_lift import lift_curve_slope, zero_lift_angle
+from datcom_py.methods.classical.wing_lift_nonlinear import maximum_lift
+from datcom_py.methods.classical.wing_moment import aerodynamic_center
 from datcom_py.results import Block, Cell, Flag, Page
 
 # configuration -> (horizontal tail, vertical tail)
@@ -42,10 +57,6 @@ CONFIGURATIONS = {
 }
 TAIL_NAMELISTS = frozenset({"HTPLNF", "HTSCHR", "VTPLNF", "VTSCHR", "VFPLNF"})
 DOWNWASH_COLUMNS = ("ALPHA", "Q/QINF", "EPSLON", "D(EPSLON)/D(ALPHA)")
-BUILD_NOTE = "0*** DATCOM-PY: BUILD: COMPONENT PAGES OF THE WING-BODY-TAIL CONFIGURATION NOT PRINTED"
-PART_NOTE = "0*** DATCOM-PY: PART: AUXILIARY PAGES OF THE WING-BODY-TAIL CONFIGURATION NOT PRINTED"
-TRIM_NOTE = "0*** DATCOM-PY: TRIM: WING-BODY-TAIL TRIM PAGES NOT PRINTED"
-FLAP_NOTE = "0*** DATCOM-PY: SYMFLP: WING-BODY-TAIL FLAP PAGES NOT PRINTED"
 
 
 def _value(case, namelist, name, default=0.0):
@@ -105,10 +116,6 @@ def downwash_method(case, wing_semispan: float, tail_semispan: float) -> int:
 
 def setup(case, flight, config: str) -> tuple[list[Page], TailSetup]:
     """Section pages (wing, horizontal tail, vertical tail) and the shared setup."""
-    from datcom_py.engine import surface
-    from datcom_py.engine.wing_body import PLAIN_NAMELISTS, wing_body_setup
-    from datcom_py.geometry.planform import Planform
-
     with_h, with_v = CONFIGURATIONS[config]
     pages, options, wb = wing_body_setup(case, flight, PLAIN_NAMELISTS | TAIL_NAMELISTS, two_panel=False)
     horizontal = vertical = None
@@ -143,8 +150,6 @@ def _ventral_fin(case):
     sideslip derivatives (printed sums: the wing-body and vertical tail
     only, checked on shared/oracle/openpost__for005); a fin with a section
     takes the pass with the horizontal tail as its wing, not implemented."""
-    from datcom_py.geometry.planform import Planform
-
     if not case.has("VFPLNF"):
         return None
     if case.has("VFSCHR") or any(s.component == "F" for s in case.sections):
@@ -164,9 +169,6 @@ def ventral_fin_component(case, point, tails: TailSetup, ref, count: int):
     """The ventral fin of a deck without its section: CD0 of §4.1.5.1 on the
     fin planform with zero thickness (VTDRAG's fin pass, VFIN(16) unset) and
     no sideslip derivatives (see ``_ventral_fin``)."""
-    from datcom_py.methods.classical.wing_body_tail import Component
-    from datcom_py.methods.classical.wing_drag import zero_lift_drag
-
     roughness = _value(case, "OPTINS", "ROUGFC", None)
     options = {"roughness_in": roughness} if roughness and roughness > 1e-10 else {}
     cd0 = zero_lift_drag(tails.ventral, mach=point.mach, reynolds_per_ft=point.reynolds_per_ft, thickness_ratio=0.0,
@@ -178,8 +180,6 @@ def horizontal_tail_result(case, flight, point, tails: TailSetup, ref):
     """The horizontal tail alone at one point (on SREF/CBARR/BLREF), its
     moment about XCG: with a wing in the deck the Fortran sets the tail's
     moment reference AHT(173) from XCG (SYNDIM)."""
-    from datcom_py.methods.classical.wing import wing_alone
-
     planform, data, options = tails.horizontal
     if flight.regime(point.mach) != "subsonic":
         raise UnsupportedConfiguration(f"{flight.regime(point.mach)} horizontal-tail methods are not implemented yet")
@@ -199,8 +199,6 @@ def _wing_body_ac_height(case, wing, section, mach: float) -> float:
     """BD(70): height of the wing a.c. above the CG, ZW - XW tan(i_W) -
     x_ac sin(i_W) - ZCG with x_ac = C(6) A(10) behind the exposed root
     leading edge (Fortran overlay M15O17 set-up, after CMALPH)."""
-    from datcom_py.methods.classical.wing_moment import aerodynamic_center
-
     incidence = math.radians(_value(case, "SYNTHS", "ALIW"))
     xac = aerodynamic_center(wing, section_xac=section.xac, mach=mach,
                              section_lift_slope=section.lift_slope_per_deg) * wing.chord_root_exposed
@@ -214,9 +212,6 @@ def tail_geometry(case, tail, section, tail_result, ref, mach: float, nose_x: fl
     from CMALPH's C(6) times the exposed root chord (CHT(6) AHT(10)); the
     body-vortex station from the nose (``nose_x`` the body's first X, which
     the Fortran's CONV subtracts from every station)."""
-    from datcom_py.methods.classical.tail_horizontal import HorizontalTailGeometry, tail_arms
-    from datcom_py.methods.classical.wing_moment import aerodynamic_center
-
     xh = _value(case, "SYNTHS", "XH")
     xac = aerodynamic_center(tail, section_xac=section.xac, mach=mach,
                              section_lift_slope=section.lift_slope_per_deg) * tail.chord_root_exposed
@@ -237,9 +232,6 @@ def transonic_section_slope(case, flight) -> float | None:
     number's slope): the deck's WGSCHR CLAMO, else the section module's
     "MACH ZERO LIFT-CURVE-SLOPE" (SECO: WGIN(69) = CLA0). None when the
     case has no transonic point."""
-    from datcom_py.engine.surface import deck_section
-    from datcom_py.methods.classical.section import section_characteristics
-
     if not any(flight.regime(p.mach) == "transonic" for p in flight.points):
         return None
     given = _value(case, "WGSCHR", "CLAMO", None)
@@ -260,9 +252,6 @@ def mach_zero_alpha_clmax(planform, section, sref: float, clamo: float | None = 
     ``wing_lift_nonlinear.maximum_lift`` [deg]. Checked with the Fortran on
     gen_wbhv_002 (A(127) = 23.5085 with its transonic Mach, 21.2241 with
     M 0.4 alone)."""
-    from datcom_py.methods.classical.wing_lift import lift_curve_slope, zero_lift_angle
-    from datcom_py.methods.classical.wing_lift_nonlinear import maximum_lift
-
     low = section.mach_zero or section
     section_slope = low.lift_slope_per_deg if clamo is None else clamo
     slope = lift_curve_slope(planform, section_lift_slope=section_slope, mach=0.0, sref=sref)
@@ -280,10 +269,6 @@ def downwash_columns(case, flight, point, tails: TailSetup, wing_result, ref):
     B(46); K_W(B) of Fig. 4.3.1.2-10; the body-alpha correction BD(77) is
     the wing incidence; alpha at CLmax A(127) and the zero-lift angle A(126)
     from the Mach-0 pass (``mach_zero_alpha_clmax``)."""
-    from datcom_py.methods.classical.downwash import downwash
-    from datcom_py.methods.classical.downwash_geometry import downwash_wing, tail_position
-    from datcom_py.methods.classical.wing_body_lift import interference_factors
-
     _, wing, data = tails.wing_body[:3]
     tail = tails.horizontal[0]
     aliw = _value(case, "SYNTHS", "ALIW")
@@ -317,8 +302,6 @@ def _fin_on_tail(case, horizontal):
     """The horizontal tail as the vertical panel sees it (Fig. 5.3.1.1-22B/C):
     ZH lowered by the tail's incidence about its apex, the tail MAC
     quarter-chord station and its theoretical area (AHT(2) + AHT(119))."""
-    from datcom_py.methods.classical.tail_vertical import HorizontalTailOnFin
-
     if horizontal is None:
         return None, None, None
     tail = horizontal[0]
@@ -335,10 +318,6 @@ def vertical_tail_component(case, point, tails: TailSetup, ref, alpha_deg):
     """The vertical tail's page values in the wing-body flow: CD0 (VTDRAG,
     §4.1.5.1 on the panel) and CY_beta, Cn_beta, Cl_beta(alpha) (§5.3.1.1-3,
     SUBLAT), as a ``wing_body_tail.Component``."""
-    from datcom_py.methods.classical import tail_vertical as tv
-    from datcom_py.methods.classical.wing_body_tail import Component
-    from datcom_py.methods.classical.wing_drag import zero_lift_drag
-
     body, wing = tails.wing_body[:2]
     fin, data = tails.vertical
     section = data(point)
@@ -383,13 +362,9 @@ def downwash_block(alpha_deg, alpha_given, columns) -> Block:
     return Block("downwash", DOWNWASH_COLUMNS, rows)
 
 
-def configuration_columns(case, flight, point, tails: TailSetup, body_point):
+def configuration_columns(case, flight, point, tails: TailSetup):
     """(configuration columns, downwash columns or None, columns not
     computed with the reason) of one subsonic flight point."""
-    from datcom_py.engine import surface
-    from datcom_py.engine.wing_body import wing_body_columns
-    from datcom_py.methods.classical.wing_body_tail import Component, Downwash, wing_body_tail
-
     body, wing, data, ref = tails.wing_body[:4]
     numbers = tails.wing_body[6]
     body_result = body_point(case, body, point, flight, ref)
@@ -420,15 +395,13 @@ def configuration_columns(case, flight, point, tails: TailSetup, body_point):
     return result.columns, down, missing
 
 
-def body_vertical_tail_columns(case, flight, point, tails: TailSetup, body_point):
+def body_vertical_tail_columns(case, flight, point, tails: TailSetup):
     """The BODY-VERTICAL TAIL page columns of one subsonic point of a deck
     with a wing (its BUILD component page): the body-alone CL, CM and slopes,
     CD plus the vertical tail's CD0 (Fortran: BV = BODY + DVT(20)), CN, CA
     and XCP from them, and the sideslip derivatives of the body plus the
     vertical tail in the wing-body flow (BV(141) = BODY(141) + VT(141)).
     ``tails`` from ``setup`` with a vertical tail."""
-    from datcom_py.methods.classical.wing_body_tail import Component, wing_body_tail
-
     body, ref = tails.wing_body[0], tails.wing_body[3]
     body_result = body_point(case, body, point, flight, ref)
     vertical = vertical_tail_component(case, point, tails, ref, flight.alpha_deg)
@@ -442,83 +415,16 @@ def body_horizontal_tail_setup(case, flight):
     """The wing-body setup of ``engine.wing_body`` with the horizontal tail
     as the body's lifting surface (WBAERO's HB pass): (section pages, tail
     drag options, setup)."""
-    from datcom_py.engine.wing_body import PLAIN_NAMELISTS, TAIL_NAMES, wing_body_setup
-
     return wing_body_setup(case, flight, PLAIN_NAMELISTS | TAIL_NAMELISTS, TAIL_NAMES, two_panel=False)
 
 
-def body_horizontal_tail_columns(case, flight, point, tail_setup, tails: TailSetup, body_point):
+def body_horizontal_tail_columns(case, flight, point, tail_setup, tails: TailSetup):
     """The BODY-HORIZONTAL TAIL page columns of one subsonic point (its
     BUILD component page): the wing-body methods of ``engine.wing_body``
     (§4.3, Fortran WBAERO/WBCD, §5.2 SUBLAT) with the horizontal tail alone
     (moments about the CG) in place of the wing; ``tail_setup`` from
     ``body_horizontal_tail_setup``, ``tails`` from ``setup``."""
-    from datcom_py.engine.wing_body import TAIL_NAMES, wing_body_columns
-
     body, ref = tail_setup[0], tail_setup[3]
     body_result = body_point(case, body, point, flight, ref)
     tail_result = horizontal_tail_result(case, flight, point, tails, ref)
     return wing_body_columns(case, flight, point, tail_result, body_result, tail_setup, TAIL_NAMES)
-
-
-def _flap_pages(case, flight, point, tails: TailSetup, ref, down, common) -> list[Page]:
-    """The $SYMFLP page of the point: on the horizontal tail when the
-    configuration has one (``engine.flaps.tail_flap_pages``), else
-    FLAP_NOTE (a wing flap of a wing-body-vertical-tail is not printed)."""
-    from datcom_py.engine import surface
-    from datcom_py.engine.flaps import tail_flap_pages
-
-    if tails.horizontal is None or not tails.with_horizontal or down is None:
-        return [Page(kind="note", notes=[FLAP_NOTE])]
-    wing, data = tails.wing_body[1:3]
-    wing_result = surface.surface_result(case, flight, "WING ALONE", point, wing, data, ref, tails.wing_options,
-                                         with_body=True)
-    tail_result = horizontal_tail_result(case, flight, point, tails, ref)
-    epsilon = np.asarray(down["EPSLON"][0], float)
-    return tail_flap_pages(case, flight, point, tails.horizontal, tail_result, wing_result, epsilon, ref, common)
-
-
-def configuration_pages(case, flight, config, helpers, body_point) -> tuple[list[Page], list[str]]:
-    """The section pages, then per flight point the configuration's static
-    page (with the downwash table when there is a horizontal tail), or an
-    error page for a point the methods do not cover. Same contract as
-    ``engine.wing_body.wing_body_pages``; ``config`` one of CONFIGURATIONS."""
-    from datcom_py.engine.surface import not_computed_note
-
-    from datcom_py.engine import build_dynamic
-    from datcom_py.engine.build import Build
-
-    static_block, condition_cells, error_page, single = helpers
-    pages, tails = setup(case, flight, config)
-    ref = tails.wing_body[3]
-    build = Build(case, flight, helpers, body_point)  # the components' dynamic derivatives, once per point
-    errors = []
-    for point in flight.points:
-        common = dict(configuration=config, caseid=case.caseid, condition=condition_cells(point),
-                      reference={k: Cell.number(single(v)) for k, v in ref.items()})
-        try:
-            if flight.regime(point.mach) != "subsonic":
-                raise UnsupportedConfiguration(f"{flight.regime(point.mach)} wing-body-tail methods "
-                                               "are not implemented yet")
-            columns, down, missing = configuration_columns(case, flight, point, tails, body_point)
-        except (UnsupportedConfiguration, NotImplementedError, ValueError) as exc:
-            message = f"MACH {point.mach:.3f}: {exc}"
-            errors.append(message)
-            pages.append(error_page(point, config, case.caseid, message))
-            continue
-        blocks = [static_block(columns, flight.alpha_deg, flight.alpha_given, case.deriv)]
-        if down is not None:
-            blocks.append(downwash_block(flight.alpha_deg, flight.alpha_given, down))
-        pages += build_dynamic.body_warning_pages(build, point)  # DYNBOD's, before the point's page
-        pages.append(Page(kind="static", blocks=blocks, notes=not_computed_note(missing), **common))
-        pages += build_dynamic.dynamic_pages(build, config, point, common)
-        for flag, note in ((case.build, BUILD_NOTE), (case.part, PART_NOTE)):
-            if flag:
-                pages.append(Page(kind="note", notes=[note]))
-        if case.has("SYMFLP"):  # the Fortran's flap page precedes its trim pages
-            pages += _flap_pages(case, flight, point, tails, ref, down, common)
-        if case.trim:
-            pages.append(Page(kind="note", notes=[TRIM_NOTE]))
-    if not any(p.configuration == config and p.kind == "static" for p in pages):
-        raise UnsupportedConfiguration("; ".join(errors))
-    return pages, errors

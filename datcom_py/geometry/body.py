@@ -31,10 +31,7 @@ from typing import Mapping
 import numpy as np
 
 from datcom_py.charts.fortran_tables import trapezoid
-from datcom_py.methods.classical.body_tables import (
-    cone_frustum_volume,
-    resample,
-)
+from datcom_py.geometry.stations import cone_frustum_volume, resample
 
 
 def _given(values: Mapping, name: str, count: int) -> np.ndarray | None:

@@ -5,47 +5,19 @@ DIGITAL/datcom.f) that builds a run-time FORMAT per row: a number goes out
 with its ``Fw.d`` / ``1PEw.d`` descriptor, a missing value as an ``A4`` word
 (``NDM``, ``NA`` or blanks) centred in the same field width. These helpers
 reproduce those output rules (not the code): ``fixed`` for ``Fw.d``,
-``sci`` for ``1PEw.d``, ``marker`` for the ``A4`` substitution, and ``Field``
-to describe one column of a row.
+``sci`` for ``1PEw.d`` and ``sci0`` for ``Ew.d`` (``datcom_py.fortran_format``,
+which the input check uses too), ``marker`` for the ``A4`` substitution,
+and ``Field`` to describe one column of a row.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-import math
 
+from datcom_py.fortran_format import fixed, sci, sci0
 from datcom_py.results import Cell, Flag
 
 _WORDS = {Flag.NDM: "NDM ", Flag.NA: "NA  ", Flag.BLANK: "    "}
-
-
-def fixed(value: float, width: int, decimals: int) -> str:
-    """``Fw.d``: right-justified, leading ``0`` kept when it fits, else dropped
-    (``0.5`` in F4.3 is ``.500``); ``*`` fill when the number does not fit."""
-    if value is None or not math.isfinite(value):
-        return "NaN".rjust(width) if value is not None and math.isnan(value) else "*" * width
-    text = f"{value:.{decimals}f}"
-    if len(text) > width and text.lstrip("-").startswith("0."):
-        text = text.replace("0.", ".", 1)
-    if len(text) > width:
-        return "*" * width
-    return text.rjust(width)
-
-
-def sci(value: float, width: int, decimals: int) -> str:
-    """``1PEw.d``: one digit before the point, exponent ``E+nn``; a three-digit
-    exponent drops the ``E`` (``1.000+100``) as Fortran does."""
-    if value is None or not math.isfinite(value):
-        return "NaN".rjust(width) if value is not None and math.isnan(value) else "*" * width
-    mantissa, exponent = f"{value:.{decimals}E}".split("E")
-    exp = int(exponent)
-    if abs(exp) < 100:
-        text = f"{mantissa}E{'-' if exp < 0 else '+'}{abs(exp):02d}"
-    else:
-        text = f"{mantissa}{'-' if exp < 0 else '+'}{abs(exp):03d}"
-    if len(text) > width:
-        return "*" * width
-    return text.rjust(width)
 
 
 def marker(flag: Flag, width: int) -> tuple[str, int]:
@@ -58,25 +30,6 @@ def marker(flag: Flag, width: int) -> tuple[str, int]:
         return (("*" * width) if flag is Flag.OVERFLOW else "NaN".rjust(width)), 0
     lead = (width - 3) // 2
     return " " * lead + word, width - 4 - lead
-
-
-def sci0(value: float, width: int, decimals: int) -> str:
-    """``Ew.d`` without scale factor: ``0.dddE+nn`` (as in ``0.1837E+02``)."""
-    if value is None or not math.isfinite(value):
-        return "*" * width
-    if value == 0:
-        text = "0." + "0" * decimals + "E+00"
-    else:
-        exp = math.floor(math.log10(abs(value))) + 1
-        mant = abs(value) / 10.0 ** exp
-        digits = round(mant * 10 ** decimals)
-        if digits >= 10 ** decimals:
-            digits //= 10
-            exp += 1
-        sign = "-" if value < 0 else ""
-        e = f"E{'-' if exp < 0 else '+'}{abs(exp):02d}" if abs(exp) < 100 else f"{'-' if exp < 0 else '+'}{abs(exp):03d}"
-        text = f"{sign}0.{digits:0{decimals}d}{e}"
-    return "*" * width if len(text) > width else text.rjust(width)
 
 
 _NUMBER = {"F": fixed, "E": sci, "E0": sci0}

@@ -6,10 +6,12 @@ for each other one."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 
 from comparisons.parity import compare
-from datcom_py.engine import build, run_case, run_deck
+from datcom_py.engine import build, configurations, run_case, run_deck
 from datcom_py.errors import UnsupportedConfiguration
 from datcom_py.model import Case
 from datcom_py.report import format_report
@@ -144,7 +146,9 @@ def test_a_registered_builder_takes_its_place_in_the_fortrans_order(monkeypatch)
     # registering a configuration is one dictionary entry
     _, _, case = _ex3_case_1()
     marker = Page(kind="note", configuration="VERTICAL TAIL", notes=["registered"])
-    monkeypatch.setitem(build.PAGE_BUILDERS, "VERTICAL TAIL", lambda b, point: [marker])
+    entry = configurations.CONFIGURATIONS["VERTICAL TAIL"]
+    monkeypatch.setitem(configurations.CONFIGURATIONS, "VERTICAL TAIL",
+                        replace(entry, component_page=lambda b, point: [marker]))
     pages = [p for p in run_case(case).pages if p.kind in ("static", "error", "note")]
     assert [p.configuration for p in pages[:4]] == ["BODY ALONE", "WING ALONE", "HORIZONTAL TAIL",
                                                   "VERTICAL TAIL"]

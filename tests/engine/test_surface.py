@@ -103,11 +103,9 @@ def test_generated_wing_alone_pages_match_the_fortran(name, misses):
 
 
 def _surface_pages(case):
-    from datcom_py import engine
     from datcom_py.flight import flight_conditions
 
-    helpers = (engine.static_block, engine.condition_cells, engine.error_page, engine.single)
-    return surface_alone_pages(case, flight_conditions(case), "WING ALONE", helpers)
+    return surface_alone_pages(case, flight_conditions(case), "WING ALONE")
 
 
 @pytest.mark.shared

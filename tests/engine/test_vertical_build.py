@@ -11,7 +11,6 @@ from __future__ import annotations
 import pytest
 
 from comparisons.parity import compare
-from datcom_py import engine
 from datcom_py.engine.vertical import vertical_setup, vertical_tail_configuration_page
 from datcom_py.flight import flight_conditions
 from datcom_py.report import format_report
@@ -21,7 +20,6 @@ from parsers.out import read_report
 from tests.support import ORACLE, ORACLE_GEN, require_shared
 
 TITLE = "VERTICAL TAIL CONFIGURATION"
-HELPERS = (engine.static_block, engine.condition_cells, engine.error_page, engine.single)
 # deck -> subsonic VERTICAL TAIL pages it prints (the others are transonic
 # or supersonic: ex3 and sprob at M 0.8 and 1.5, gen_wbhv_004 at M 0.68)
 DECKS = {("oracle", "lkampoli__ex3"): 1, ("oracle", "arktools__sprob"): 1, ("oracle", "katiakms__for005"): 1,
@@ -50,7 +48,7 @@ def _ours(folder):
             section = vertical_setup(case, flight)[2]
             for point in flight.points:
                 if flight.regime(point.mach) == "subsonic":
-                    pages.append(vertical_tail_configuration_page(case, flight, point, section, HELPERS))
+                    pages.append(vertical_tail_configuration_page(case, flight, point, section))
         count += len(pages)
         cases.append(CaseResult(index=case.index, caseid=case.caseid, pages=pages))
     ours = _vt_pages(read_report(format_report(deck, Results(source=str(folder), cases=cases))))

@@ -44,11 +44,11 @@ def page_parity(folder, config: str) -> tuple[int, int]:
         if flight.regime(point.mach) != "subsonic":
             continue
         if body_only:
-            columns = wbt.body_vertical_tail_columns(case, flight, point, tails, engine.body_point)
+            columns = wbt.body_vertical_tail_columns(case, flight, point, tails)
         elif body_tail:
-            columns = wbt.body_horizontal_tail_columns(case, flight, point, tail_setup, tails, engine.body_point)[0]
+            columns = wbt.body_horizontal_tail_columns(case, flight, point, tail_setup, tails)[0]
         else:
-            columns = wbt.configuration_columns(case, flight, point, tails, engine.body_point)[0]
+            columns = wbt.configuration_columns(case, flight, point, tails)[0]
         ours = engine.static_block(columns, flight.alpha_deg, flight.alpha_given, case.deriv)
         theirs = _reference_block(ref, config, point.mach)
         for name in ours.columns[1:]:

@@ -28,7 +28,7 @@ import numpy as np
 from datcom_py.charts.fortran_tables import HOLD, PARABOLA, chart_table, family_value, value
 from datcom_py.geometry.body import BodyGeometry
 from datcom_py.charts.fortran_tables import trapezoid
-from datcom_py.methods.classical.body_tables import resample
+from datcom_py.geometry.stations import resample
 
 RAD = 180.0 / math.pi
 UNUSED = 1.0e-30

@@ -33,7 +33,9 @@ from datcom_py.charts.fortran_tables import (
 )
 from datcom_py.geometry.body import BodyGeometry
 from datcom_py.charts.fortran_tables import trapezoid
-from datcom_py.methods.classical.body_tables import resample, skin_friction
+from datcom_py.methods.classical.body_supersonic import _ellipse_factors
+from datcom_py.geometry.stations import cone_frustum_volume, resample
+from datcom_py.methods.classical.body_tables import skin_friction
 
 RAD = 180.0 / math.pi
 
@@ -184,9 +186,6 @@ def jorgensen_coefficients(body: BodyGeometry, *, mach: float, alpha_deg, terms:
     planform centroid; CA = CD0 cos^2 a. ``terms``/``drag`` are BODYRT's.
     Angles [deg]; coefficients on sref [ft^2], cbarr [ft].
     """
-    from datcom_py.methods.classical.body_supersonic import _ellipse_factors
-    from datcom_py.methods.classical.body_tables import cone_frustum_volume
-
     alpha = np.asarray(alpha_deg, dtype=float)
     a = alpha / RAD
     req = body.equivalent_radius

@@ -35,11 +35,8 @@ from datcom_py.charts.fortran_tables import (
 from datcom_py.errors import UnsupportedConfiguration
 from datcom_py.geometry.body import BodyGeometry
 from datcom_py.charts.fortran_tables import trapezoid
-from datcom_py.methods.classical.body_tables import (
-    cone_frustum_volume,
-    skin_friction,
-    volume_value,
-)
+from datcom_py.geometry.stations import cone_frustum_volume
+from datcom_py.methods.classical.body_tables import skin_friction, volume_value
 
 RAD = 180.0 / math.pi
 

@@ -1,10 +1,11 @@
 """Body-specific tables and integrals of the Fortran's body routines.
 
 The generic look-up rules (TBFUNX, GLOOK, TLIN1X, TLINEX, TLIN3X) live in
-``datcom_py.charts.fortran_tables``; this module keeps what only the body
-methods use: the 20-point resampling of the body stations (EQSPC1), the
-trapezoidal rule and cone-frustum volume (TRAPZ), the skin-friction fits
-of Fig. 4.1.5.1-26 (FIG26) and the three-variable volume charts.
+``datcom_py.charts.fortran_tables``, the 20-point resampling of the body
+stations (EQSPC1) and the cone-frustum volume (TRAPZ) in
+``datcom_py.geometry.stations`` (the body geometry uses them too); this
+module keeps what only the body methods use: the skin-friction fits of
+Fig. 4.1.5.1-26 (FIG26) and the three-variable volume charts.
 
 Reference: Digital DATCOM (AFFDL-TR-79-3032), routines EQSPC1, TRAPZ and
 FIG26 of lkampoli/DATCOM ``DIGITAL/datcom.f``, read to learn the rules;
@@ -14,39 +15,13 @@ this is our own code.
 from __future__ import annotations
 
 from functools import lru_cache
+from importlib import resources
 
 import numpy as np
 
-from datcom_py.charts.fortran_tables import HOLD, family3_lookup, snap_interp, slopes_at_nodes
+from datcom_py.charts.fortran_tables import HOLD, family3_lookup
 from datcom_py.charts.lookup import load_chart
-
-
-def resample(x, y, points: int = 20):
-    """``y`` on ``points`` equally spaced stations from x[0] to x[-1] and
-    its slope there [EQSPC1]: returns (xe, ye, dyedx).
-
-    A single-station table gives that station repeated with zero slope.
-    """
-    x = np.asarray(x, dtype=float)
-    y = np.asarray(y, dtype=float)
-    if len(x) == 1:
-        return np.full(points, x[0]), np.full(points, y[0]), np.zeros(points)
-    step = (x[-1] - x[0]) / (points - 1)
-    xe = x[0] + step * np.arange(points)
-    xe[-1] = x[-1]
-    ye = np.empty(points)
-    ye[0], ye[-1] = y[0], y[-1]
-    ye[1:-1] = snap_interp(xe[1:-1], x, y)
-    slope = slopes_at_nodes(xe, ye)
-    return xe, ye, slope
-
-
-def cone_frustum_volume(r, x) -> float:
-    """Volume of the body of radii ``r`` at stations ``x`` as cone
-    frustums [TRAPZ, NTEST<0]."""
-    r = np.asarray(r, dtype=float)
-    x = np.asarray(x, dtype=float)
-    return float(np.sum(np.pi / 3.0 * np.diff(x) * (r[1:] ** 2 + r[:-1] ** 2 + r[1:] * r[:-1])))
+from datcom_py.geometry.stations import cone_frustum_volume, resample  # noqa: F401  (tests/methods/test_body_tables)
 
 
 @lru_cache(maxsize=None)
@@ -90,8 +65,6 @@ def skin_friction(reynolds: float, mach: float) -> float:
 def _volume_chart(name: str):
     """A three-variable chart file (columns x,p,q,y; the same ``#``
     provenance header as ``charts.lookup``), as {q: {p: (xs, ys)}}."""
-    from importlib import resources
-
     text = resources.files("datcom_py.charts").joinpath("data", f"{name}.csv").read_text()
     rows = [line for line in text.splitlines() if line.strip() and not line.startswith("#")]
     if [c.strip() for c in rows[0].split(",")] != ["x", "p", "q", "y"]:

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from datcom_py.charts import load_chart
 from datcom_py.geometry.airfoils import Section
 
 RAD = 57.2957795  # deg per rad, the Fortran's CONSNT block (DATA CONST)
@@ -384,8 +385,6 @@ def section_clmax(section: Section, *, reynolds=(), delta_y: float | None = None
     ERRATA: the Fortran also reads a Delta-y increment (DATA EVAL62) but never
     adds it; not applied here either. Validity: subsonic, low speed.
     """
-    from datcom_py.charts import load_chart
-
     dy = delta_y_percent(section) if delta_y is None else delta_y
     xt = section.thickness_position
     if abs(xt - 0.3) <= 1e-5:
@@ -404,8 +403,6 @@ def section_clmax(section: Section, *, reynolds=(), delta_y: float | None = None
 
 
 def _camber_increment(dy: float, camber: float, position: float) -> float:
-    from datcom_py.charts import load_chart
-
     values = [float(load_chart(f"section_clmax_camber_x{round(xc * 100):03d}")(dy, p=camber))
               for xc in _CAMBER_POSITIONS]
     return float(np.interp(position, _CAMBER_POSITIONS, values))

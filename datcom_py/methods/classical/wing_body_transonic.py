@@ -23,7 +23,10 @@ import numpy as np
 
 from datcom_py.charts.fortran_tables import HOLD, LINEAR, PARABOLA, chart_table, family_value, line_lookup
 from datcom_py.charts.fortran_tables import value as tbfunx
+from datcom_py.methods.classical.wing_body_drag import (drag_due_to_lift_regression, regression_over_alpha,
+                                                        regression_terms)
 from datcom_py.methods.classical.wing_tables import MethodNotImplemented
+from datcom_py.methods.classical.wing_transonic import transonic_wing_columns
 from datcom_py.results import Flag
 
 RAD = 180.0 / math.pi
@@ -125,8 +128,6 @@ def transonic_page_columns(alpha_deg, *, cl, cla: float, cd0: float, cyb: float,
     coefficients are missing, so CD, CN, CA are left out. Returns
     (columns, missing) with ``missing`` the column -> reason of those left
     out (CLB is the caller's)."""
-    from datcom_py.methods.classical.wing_transonic import transonic_wing_columns
-
     alpha = np.asarray(alpha_deg, dtype=float)
     n, first = len(alpha), np.arange(len(alpha)) == 0
     cl = np.asarray(cl, dtype=float)
@@ -201,9 +202,6 @@ def transonic_drag_due_to_lift_regression(alpha_deg, *, mach: float, aspect_rati
     (TBSUB), above it the TBTRN tables (``transonic_regression_coefficients``)
     on the same sixteen terms; NaN where the tables give no value.
     Reference: Fortran WBCDL, TABLES, TBTRN. [-] on SREF."""
-    from datcom_py.methods.classical.wing_body_drag import (drag_due_to_lift_regression, regression_over_alpha,
-                                                            regression_terms)
-
     inputs = dict(mach=mach, aspect_ratio=aspect_ratio, tan_le_sweep=tan_le_sweep, thickness_ratio=thickness_ratio,
                   nose_length_ratio=nose_length_ratio, afterbody_length_ratio=afterbody_length_ratio,
                   taper_ratio=taper_ratio, leading_edge_radius=leading_edge_radius, twist_deg=twist_deg,

@@ -27,7 +27,7 @@ import numpy as np
 
 from datcom_py.charts.fortran_tables import slopes_at_nodes
 from datcom_py.geometry.planform import Planform
-from datcom_py.methods.classical import wing_supersonic_charts as charts
+from datcom_py.methods.classical import wing_supersonic_charts as charts, wing_supersonic_panels as panels
 from datcom_py.methods.classical.wing import LiftingSurfaceAlone
 from datcom_py.methods.classical.wing_drag import DEFAULT_ROUGHNESS_IN
 from datcom_py.methods.classical.wing_supersonic_drag import supersonic_drag
@@ -181,8 +181,6 @@ def _two_panel_wing(planform: Planform, *, delta_y, mach, reynolds_per_ft, alpha
     keeps the first angle's values only): CD = CD0, CA = CD, CL and CN NDM,
     CM = CMa (alpha + incidence) up to 0.175 rad, CLA and CMA; the
     sideslip derivatives NDM (SUPLAT has no two-panel method)."""
-    from datcom_py.methods.classical import wing_supersonic_panels as panels
-
     alpha = np.asarray(alpha_deg, dtype=float)
     n = len(alpha)
     cna = panels.panel_normal_force_slope(planform, mach=mach, sref=sref, sharp=sharpness is not None)

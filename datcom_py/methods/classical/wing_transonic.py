@@ -24,73 +24,21 @@ import numpy as np
 from datcom_py.charts.fortran_tables import HOLD, LINEAR, PARABOLA, chart_table, family_value, line_lookup
 from datcom_py.charts.fortran_tables import value as tbfunx
 from datcom_py.geometry.planform import Planform
+from datcom_py.methods.classical.transonic_fairing import UNUSED, fairing
+from datcom_py.methods.classical.wing import LiftingSurfaceAlone
 from datcom_py.methods.classical.wing_drag import DEFAULT_ROUGHNESS_IN, skin_friction
+from datcom_py.methods.classical.wing_moment import moment_reference_from_root
 from datcom_py.methods.classical.wing_tables import MethodNotImplemented
+from datcom_py.methods.classical.wing_transonic_m14 import lift_slope_at_14
+from datcom_py.methods.classical.wing_transonic_moment import (transonic_aerodynamic_center,
+                                                               transonic_wing_moment_slope)
 from datcom_py.results import Flag
 
 RAD = 180.0 / math.pi
-UNUSED = 1.0e-30  # the Fortran's "no value" marker, which some tables carry as a number
 #: the Mach numbers (before the cos^0.5 Lc/4 stretch) of the wave-drag table (TRSONI XMTD)
 WAVE_DRAG_MACHS = (0.60, 0.65, 0.70, 0.75, 0.80, 0.85, 0.90, 0.925, 0.950, 0.975, 1.000, 1.050, 1.100,
                    1.200, 1.400)
 PAGE_NDM = ("CL", "CM", "CN", "CA", "CYB", "CNB")
-
-
-def fairing(x, y, left_slope: float, right_slope: float, at: float, *, clip_negative: bool = True,
-            moment_step: float | None = None) -> float:
-    """The Fortran's transonic fairing curve (TRANF; TRANAC with
-    ``clip_negative=False``): on the table interval holding ``at``, the
-    cubic through its two ends whose slopes are the given end slopes at the
-    table's ends and, inside, the tangent of the mean of the angles of the
-    neighbouring chords (0 where the chords change sign, and for TRANF where
-    the ordinate is <= 0 or, in a table of more than ten points, a chord is
-    flat within 1e-30). Below the first point or above the last, the end
-    interval's cubic extended. TRANF never returns a negative value.
-    ``moment_step``: TRANAC's DELY for an eight-point table (added to the
-    fifth ordinate on the intervals it ends; a negative one zeroes the
-    slope there). Reference: TRANF, TRANAC of lkampoli/DATCOM DIGITAL/datcom.f.
-    """
-    x = [float(v) for v in x]
-    y = [float(v) for v in y]
-    n = len(x)
-    j = next((i for i in range(1, n - 1) if at < x[i]), n - 1) - 1
-    k = j + 1
-    slopes = []
-    for mp in (j, k):
-        if mp == 0:
-            slopes.append(left_slope)
-            continue
-        if mp == n - 1:
-            slopes.append(right_slope)
-            continue
-        sl = (y[mp - 1] - y[mp]) / (x[mp - 1] - x[mp])
-        sr = (y[mp] - y[mp + 1]) / (x[mp] - x[mp + 1])
-        yp = math.tan((math.atan(sl) + math.atan(sr)) / 2.0)
-        if clip_negative and (y[mp] <= 0.0 or (n > 10 and (abs(sl) <= UNUSED or abs(sr) <= UNUSED))):
-            yp = 0.0
-        if moment_step is not None and n == 8 and mp == 4 and moment_step < -UNUSED:
-            yp = 0.0
-        if sr != 0.0 and sl / sr < 0.0:
-            yp = 0.0
-        slopes.append(yp)
-    yj, yk = y[j], y[k]
-    if moment_step is not None and n == 8:
-        yj += moment_step if j == 4 else 0.0
-        yk += moment_step if k == 4 else 0.0
-    x1s, x2s = x[j] * x[j], x[k] * x[k]
-    x12f, y12f = x[j] - x[k], yj - yk
-    x12s, x12c = x1s - x2s, x1s * x[j] - x2s * x[k]
-    y12p = slopes[0] - slopes[1]
-    red = 2.0 * x[k] * x12f - x12s
-    grn = 3.0 * x2s * x12f - x12c
-    yel = slopes[1] * x12f - y12f
-    e = 3.0 * x12s * red - 2.0 * x12f * grn
-    a = (y12p * red - 2.0 * x12f * yel) / e
-    b = (3.0 * x12s * yel - y12p * grn) / e
-    c = (y12f - a * x12c - b * x12s) / x12f
-    d = yk - a * x2s * x[k] - b * x2s - c * x[k]
-    result = ((a * at + b) * at + c) * at + d
-    return max(result, 0.0) if clip_negative else result
 
 
 def force_break_mach(*, thickness_ratio: float, aspect_ratio: float, half_chord_sweep_rad: float) -> tuple[float, float]:
@@ -276,14 +224,6 @@ def transonic_wing_alone(planform: Planform, *, mach: float, reynolds_per_ft: fl
     Reference: USAF DATCOM §§4.1.3.2, 4.1.5.1; Fortran TRSONI and the
     transonic page of gen_wing_006 (shared/oracle-gen).
     """
-    from datcom_py.methods.classical.wing import LiftingSurfaceAlone
-    from datcom_py.methods.classical.wing_moment import moment_reference_from_root
-    from datcom_py.methods.classical.wing_transonic_m14 import lift_slope_at_14
-    from datcom_py.methods.classical.wing_transonic_moment import (
-        transonic_aerodynamic_center,
-        transonic_wing_moment_slope,
-    )
-
     if planform.kind != "straight":
         raise MethodNotImplemented(f"transonic methods for a {planform.kind} wing (DATCOM: straight-tapered only "
                                    "in TRSONI) are not implemented")

@@ -19,7 +19,7 @@ import math
 from datcom_py.charts.fortran_tables import HOLD, LINEAR, PARABOLA, family3_lookup, family_value, line_lookup
 from datcom_py.charts.lookup import load_chart
 from datcom_py.geometry.planform import Planform
-from datcom_py.methods.classical.wing_transonic import fairing
+from datcom_py.methods.classical.transonic_fairing import fairing
 
 AC_TAPERS = ((0.0, "0000"), (0.2, "0200"), (0.25, "0250"), (0.33, "0330"), (0.5, "0500"), (1.0, "1000"))
 SIMILARITY = ((-2, "m2"), (-1, "m1"), (0, "p0"), (1, "p1"))

@@ -40,6 +40,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from datcom_py.methods.improved.lifting_line import Planform, SectionCurve, solve_lifting_line
+
 
 def cl_ratio_untwisted(*, aspect_ratio: float, taper_ratio: float) -> float:
     """(CL/cl~max) of an unswept, untwisted, linearly tapered wing (fit, see module docstring).
@@ -123,8 +125,6 @@ def lifting_line_factors(planform, *, section_lift_slope_per_rad: float, washout
     has -1 rad (unit washout). Reference: Phillips & Alley 2007 (definitions
     of the factors); module docstring.
     """
-    from datcom_py.methods.improved.lifting_line import Planform, SectionCurve, solve_lifting_line
-
     tip = float(planform.twist_deg(np.array([1.0]))[0])
     if tip == 0 and washout_rad != 0:
         raise ValueError("the planform has no twist at the tip: its washout shape is undefined")

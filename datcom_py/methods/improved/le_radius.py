@@ -29,6 +29,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from datcom_py.errors import DatcomError
+from datcom_py.geometry import naca_classical as nc
+from datcom_py.geometry import naca_six
+from datcom_py.geometry.airfoils import Designation, parse_designation, read_coordinate_file
 
 @dataclass(frozen=True)
 class EllipseFit:
@@ -160,10 +163,6 @@ def le_radius_from_designation(designation, *, per_surface: int = 5,
     A 6A family without published mapping functions (66A) keeps the
     Fortran's approximate form (``naca_classical.six_series_thickness``).
     """
-    from datcom_py.geometry import naca_classical as nc
-    from datcom_py.geometry import naca_six
-    from datcom_py.geometry.airfoils import Designation, parse_designation
-
     des = designation if isinstance(designation, Designation) else parse_designation(designation)
     xs = designation_nose_stations(per_surface, x_max)
     if des.series in ("4", "5"):
@@ -184,8 +183,6 @@ def le_radius_from_file(path, *, per_surface: int = 5, x_max: float | None = Non
     The fit takes the file's leading-edge point and its first ``per_surface``
     points on each surface, as they are (camber included).
     """
-    from datcom_py.geometry.airfoils import read_coordinate_file
-
     c = read_coordinate_file(path)
     return le_radius_from_contour(c.x_upper, c.y_upper, c.x_lower, c.y_lower,
                                   per_surface=per_surface, x_max=x_max)

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from datcom_py.geometry.airfoils import Designation, Section, parse_designation
+from datcom_py.geometry.naca_classical import _five_digit_m
 
 
 @dataclass(frozen=True)
@@ -59,8 +60,6 @@ def _mean_line_slope(des: Designation):
 
 
 def _five_digit_m_of(des: Designation) -> float:
-    from datcom_py.geometry.naca_classical import _five_digit_m
-
     if des.digits[2] != 0:
         return reflex_five_digit_m(des.digits[1] * 0.05)
     return _five_digit_m(des.digits[1] * 0.05)

@@ -25,8 +25,12 @@ from typing import Sequence
 
 import numpy as np
 
+from datcom_py.geometry.airfoils import Designation, parse_designation, section_from_designation
+from datcom_py.methods.classical.section import section_characteristics, section_clmax
 from datcom_py.methods.improved.lifting_line import (LiftingLineResult, Planform, SectionCurve,
+                                                     _check_sections, _station_weights, _stations,
                                                      solve_lifting_line)
+from datcom_py.methods.improved.section_theory import thin_airfoil_from_designation
 
 
 def shape_parameters(shape: SectionCurve, *, linear_fraction: float = 0.6) -> tuple[float, float, float]:
@@ -79,8 +83,6 @@ def station_stall(planform: Planform, sections: Sequence[tuple[float, SectionCur
     its own maximum when it never does (blends of curves peaking at different
     angles), searched on a grid of ``step_deg`` from -30 to 60 deg.
     """
-    from datcom_py.methods.improved.lifting_line import _check_sections, _station_weights, _stations
-
     eta_k, curves = _check_sections(sections)
     curves = [c.at_mach(mach) for c in curves]
     eta = _stations(n_stations).eta
@@ -235,10 +237,6 @@ def four_digit_family_sections(*, root: str, tip: str, eta, root_chord: float, t
     MAXCL (``methods.classical.section``, USAF DATCOM 4.1.1), and the
     nonlinear shape of ``shape`` (:func:`shaped_section_curve`).
     """
-    from datcom_py.geometry.airfoils import Designation, parse_designation, section_from_designation
-    from datcom_py.methods.classical.section import section_characteristics, section_clmax
-    from datcom_py.methods.improved.section_theory import thin_airfoil_from_designation
-
     r, t = parse_designation(root), parse_designation(tip)
     if r.series != "4" or t.series != "4" or r.digits[:2] != t.digits[:2]:
         raise ValueError(f"{root} and {tip} are not NACA 4-digit sections of one mean line")
