@@ -224,7 +224,6 @@ def theory_sections(case, planform, flight, characteristics_nl: str, letter: str
     data.transonic_section = (float(base.lift_slope_m0), float(section.thickness_ratio))
     pages = [section_page(name, base, per_mach)]
     if case.part or section.designation is None:  # the contour first: PART, or user coordinates
-
         pages.insert(0, coordinates_page(name, section))
     return pages, data
 
@@ -371,7 +370,6 @@ def surface_alone_pages(case, flight, config: str) -> tuple[list[Page], list[str
         if case.part and planform.kind == "curved":
             pages.append(Page(kind="note", notes=[PART_TWO_PANEL_NOTE]))
         elif case.part or flight.regime(point.mach) == "transonic":  # the Fortran's transonic auxiliary page too
-
             panel_cf = panel_friction(planform, point, options) if planform.kind != "straight" else None
             pages.append(planform_page(planform, xw=_number(case, "SYNTHS", apex, 0.0), xcg=ref["XCG"],
                                        cd0=result.scalars["CD0"], cf=result.scalars["CF"], panel_cf=panel_cf,

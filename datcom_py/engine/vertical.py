@@ -27,9 +27,9 @@ from dataclasses import replace
 import numpy as np
 
 from datcom_py.engine.dynamic import vertical_tail_alone_dynamic
+from datcom_py.engine.pages import condition_cells, error_page, single, static_block
 from datcom_py.engine.surface import theory_sections
 from datcom_py.engine.surface_part import planform_page
-from datcom_py.engine.pages import condition_cells, error_page, single, static_block
 from datcom_py.errors import UnsupportedConfiguration
 from datcom_py.geometry.body import BodyGeometry
 from datcom_py.geometry.planform import Planform

@@ -27,11 +27,11 @@ import math
 
 import numpy as np
 
-from datcom_py.engine import wing_body_cranked as cranked
 from datcom_py.engine import surface
+from datcom_py.engine import wing_body_cranked as cranked
+from datcom_py.engine.body import body_point
 from datcom_py.engine.dynamic import wing_body_dynamic_pages
 from datcom_py.engine.flaps import symmetric_flap_pages
-from datcom_py.engine.body import body_point
 from datcom_py.engine.pages import (condition_cells, error_page, not_computed_note, part_cells, single,
                                     static_block)
 from datcom_py.engine.surface_part import planform_page
@@ -198,7 +198,6 @@ def _lateral_columns(columns, body_result, wing_result, setup, ref, point, n):
     for name, value in (("CYB", cyb), ("CNB", cnb)):
         columns[name] = (np.where(first, value, np.nan), np.where(first, int(Flag.VALUE), int(Flag.BLANK)))
     if planform.kind != "straight":  # SUBLAT's two-panel sum
-
         columns["CLB"] = two_panel_clb_column(columns["CL"][0], planform, geometry, point=point, ref=ref)
         return {}
     wing = wing_roll_terms(planform, wing_result, point.mach)

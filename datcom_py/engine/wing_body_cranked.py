@@ -23,8 +23,8 @@ import math
 
 import numpy as np
 
-from datcom_py.charts import fortran_tables as tables
 from datcom_py.charts import load_chart
+from datcom_py.charts import fortran_tables as tables
 from datcom_py.charts.fortran_tables import HOLD, LINEAR, PARABOLA, family_value, line_lookup
 from datcom_py.engine.pages import not_computed_note, part_cells, static_block
 from datcom_py.engine.surface_part import panel_friction, planform_page

@@ -26,8 +26,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from datcom_py.charts.fortran_tables import HOLD, PARABOLA, chart_table, family_value, value
-from datcom_py.geometry.body import BodyGeometry
 from datcom_py.charts.fortran_tables import trapezoid
+from datcom_py.geometry.body import BodyGeometry
 from datcom_py.geometry.stations import resample
 
 RAD = 180.0 / math.pi

@@ -31,10 +31,10 @@ from datcom_py.charts.fortran_tables import (
     value,
     value_and_slope,
 )
-from datcom_py.geometry.body import BodyGeometry
 from datcom_py.charts.fortran_tables import trapezoid
-from datcom_py.methods.classical.body_supersonic import _ellipse_factors
+from datcom_py.geometry.body import BodyGeometry
 from datcom_py.geometry.stations import cone_frustum_volume, resample
+from datcom_py.methods.classical.body_supersonic import _ellipse_factors
 from datcom_py.methods.classical.body_tables import skin_friction
 
 RAD = 180.0 / math.pi

@@ -32,9 +32,9 @@ from datcom_py.charts.fortran_tables import (
     snap_interp,
     value,
 )
+from datcom_py.charts.fortran_tables import trapezoid
 from datcom_py.errors import UnsupportedConfiguration
 from datcom_py.geometry.body import BodyGeometry
-from datcom_py.charts.fortran_tables import trapezoid
 from datcom_py.geometry.stations import cone_frustum_volume
 from datcom_py.methods.classical.body_tables import skin_friction, volume_value
 

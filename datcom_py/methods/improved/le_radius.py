@@ -29,9 +29,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from datcom_py.errors import DatcomError
-from datcom_py.geometry import naca_classical as nc
 from datcom_py.geometry import naca_six
+from datcom_py.geometry import naca_classical as nc
 from datcom_py.geometry.airfoils import Designation, parse_designation, read_coordinate_file
+
 
 @dataclass(frozen=True)
 class EllipseFit:
