@@ -30,6 +30,7 @@ import contextlib
 import os
 from pathlib import Path
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -136,6 +137,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("-j", "--jobs", type=int, default=2, help="decks run at once (2)")
     parser.add_argument("--keep", action="store_true", help="keep the reports and print where")
     args = parser.parse_args(argv)
+    # a SIGTERM unwinds like Ctrl-C, so the temporary worktrees are removed
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(130))
 
     start = time.perf_counter()
     scratch = Path(tempfile.mkdtemp(prefix="compare-revisions-"))
