@@ -89,9 +89,45 @@ class ReportError(DatcomError, ValueError):
     """A Digital DATCOM report (``datcom.out``) that cannot be read."""
 
 
-class UnsupportedConfiguration(DatcomError):
+class NoMethod(DatcomError):
+    """A declared "no method here": the engine has no method (DATCOM's own
+    or not implemented yet) for ``what`` in this configuration or regime.
+
+    The only exception the engine turns into a marked "not computed" page
+    or note; ``reason`` says why and ``section`` names the USAF DATCOM
+    handbook section (e.g. ``"4.5.1.1"``) whose method is missing. With
+    ``what`` alone the message is ``what`` as given (the marked texts of the
+    report are built from it).
+    """
+
+    def __init__(self, what: str, reason: str = "", section: str = "") -> None:
+        self.what, self.reason, self.section = what, reason, section
+        super().__init__(self.render())
+
+    def render(self) -> str:
+        text = self.what
+        if self.reason:
+            text += f": {self.reason}"
+        if self.section:
+            text += f" (DATCOM section {self.section})"
+        return text
+
+    def __str__(self) -> str:
+        return self.render()
+
+    def __reduce__(self):  # picklable (pytest-xdist, multiprocessing)
+        return type(self), (self.what, self.reason, self.section)
+
+
+class UnsupportedConfiguration(NoMethod):
     """The engine has no implementation yet for this configuration or regime.
 
     Distinct from NDM: NDM is DATCOM's own "no method exists" and is printed
-    in the report; this says datcom-py cannot run the case at all yet.
+    in the report; this says datcom-py cannot compute the case (or page) yet.
     """
+
+
+class CaseInputError(DatcomError, ValueError):
+    """The engine refused a case for its input (zero or inconsistent
+    geometry, missing partner variables) where the deck reader does not
+    check it yet: the case is not run, as for a ``DeckError``."""

@@ -101,6 +101,30 @@ class Block:
         return [row[i] if i < len(row) else Cell.marker(Flag.BLANK) for row in self.rows]
 
 
+@dataclass(frozen=True)
+class Note:
+    """A mark of datcom-py's own on a page: ``what`` was not computed or not
+    printed (``verb``), ``why``, and the handbook ``section`` whose method
+    is missing, where one is known. The report writer prints it
+    (``report.notes``) after the page's footnotes; ``Page.notes`` holds
+    the lines printed as they stand (the Fortran's own texts)."""
+
+    what: str
+    why: str = ""
+    section: str = ""
+    verb: str = "NOT COMPUTED"
+
+
+@dataclass(frozen=True)
+class InternalError:
+    """An exception inside a case that is not a declared ``NoMethod`` nor
+    an input refusal: a bug. Its type, message and traceback text."""
+
+    type: str
+    message: str
+    traceback: str = ""
+
+
 @dataclass
 class Page:
     kind: str
@@ -112,6 +136,7 @@ class Page:
     blocks: list[Block] = field(default_factory=list)
     scalars: dict[str, Cell] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
+    marks: list[Note] = field(default_factory=list)
 
     def block(self, name: str) -> Block:
         for b in self.blocks:
@@ -126,6 +151,10 @@ class CaseResult:
     caseid: str = ""
     pages: list[Page] = field(default_factory=list)
     errors: list[str] = field(default_factory=list)
+    # why the case was refused for its input (DATCOM's input check, or the
+    # engine's CaseInputError); a bug in the case instead: internal_error
+    input_error: str = ""
+    internal_error: InternalError | None = None
 
 
 @dataclass

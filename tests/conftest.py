@@ -1,5 +1,11 @@
 """Shared fixtures. Tests that need ../shared skip with a clear reason when
-it is absent; nothing is ever written beside a shared file (use tmp_path)."""
+it is absent; nothing is ever written beside a shared file (use tmp_path).
+
+Every test runs the engine in strict mode (``strict_engine``, autouse): an
+exception inside a case that is not a declared ``NoMethod`` or another
+``DatcomError`` is a bug, and it fails the test instead of becoming the
+case's internal error. A test of that recording itself turns it off with
+``monkeypatch.setattr(datcom_py.engine, "STRICT", False)``."""
 
 from __future__ import annotations
 
@@ -8,6 +14,13 @@ from pathlib import Path
 import pytest
 
 from tests.support import ORACLE, ORACLE_GEN, SHARED, require_shared
+
+
+@pytest.fixture(autouse=True)
+def strict_engine(monkeypatch):
+    import datcom_py.engine
+
+    monkeypatch.setattr(datcom_py.engine, "STRICT", True)
 
 
 @pytest.fixture

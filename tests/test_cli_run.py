@@ -1,6 +1,7 @@
 """``datcom-py deck.dcm``: writes datcom.out beside the deck (or -o PATH)
-atomically, keeps going past a failing case, exits 0 only when every
-runnable case ran. Decks from ``shared/oracle*`` copied into tmp_path."""
+atomically, keeps going past a failing case, and exits with the status of
+the contract in ``datcom_py.cli.run.EXIT_STATUS`` (tests/test_cli_status.py
+asserts each status). Decks from ``shared/oracle*`` copied into tmp_path."""
 
 from __future__ import annotations
 
@@ -53,7 +54,7 @@ def test_output_into_a_folder_that_does_not_exist_yet(body_deck, tmp_path):
 def test_output_under_a_file_is_reported_not_raised(body_deck, tmp_path, capsys):
     blocker = tmp_path / "plain_file"
     blocker.write_text("x\n")
-    assert main([str(body_deck), "-o", str(blocker / "datcom.out")]) == 2
+    assert main([str(body_deck), "-o", str(blocker / "datcom.out")]) == 3
     assert "cannot write" in capsys.readouterr().err
     assert blocker.read_text() == "x\n"
 
@@ -67,8 +68,10 @@ def test_failed_run_keeps_the_old_report_and_leaves_no_temp_file(body_deck, monk
 
     import datcom_py.report as report
     monkeypatch.setattr(report, "format_report", broken)
-    assert main([str(body_deck)]) == 2
-    assert "writer failed half way" in capsys.readouterr().err
+    assert main([str(body_deck)]) == 4  # a bug of the writer: an internal error
+    err = capsys.readouterr().err
+    assert "internal error while formatting the report: RuntimeError: writer failed half way" in err
+    assert "Traceback" not in err
     assert old.read_text() == "previous report\n"
     assert sorted(p.name for p in body_deck.parent.iterdir()) == ["body.dcm", "datcom.out"]
 
@@ -94,7 +97,7 @@ def test_a_bad_case_does_not_stop_the_others(tmp_path, capsys):
             parts[n] = part + "\nNEXT CASE"
     deck = tmp_path / "mixed.dcm"
     deck.write_text("\n".join(parts) + "\n")
-    assert main([str(deck)]) == 1
+    assert main([str(deck)]) == 2  # refused for its input: NX=1 is no body
     report = deck.with_name("datcom.out").read_text()
     assert report.count("DATCOM-PY ERROR") == 1
     assert report.count("CHARACTERISTICS AT ANGLE OF ATTACK") == 4  # 3 Machs + 1 Mach
@@ -126,8 +129,8 @@ def test_unknown_method_set_is_a_usage_error(body_deck, capsys):
     assert not body_deck.with_name("datcom.out").exists()
 
 
-def test_missing_deck_is_a_usage_error_and_writes_nothing(tmp_path, capsys):
-    assert main([str(tmp_path / "absent.dcm")]) == 2
+def test_missing_deck_cannot_be_read_and_writes_nothing(tmp_path, capsys):
+    assert main([str(tmp_path / "absent.dcm")]) == 3
     assert "absent.dcm" in capsys.readouterr().err
     assert list(tmp_path.iterdir()) == []
 
@@ -141,7 +144,7 @@ def test_wing_alone_deck_prints_its_section_and_wing_pages(tmp_path, capsys):
         deck = tmp_path / name / "wing.dcm"
         deck.parent.mkdir()
         shutil.copyfile(require_shared(ORACLE_GEN / name) / "input.dcm", deck)
-        assert main([str(deck)]) == 0
+        assert main([str(deck)]) == (0 if pages == 1 else 1)  # a page not printed is marked
         report = deck.with_name("datcom.out").read_text()
         assert report.count("WING ALONE CONFIGURATION") == pages
         assert report.count("WING SECTION DEFINITION") == 1

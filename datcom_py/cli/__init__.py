@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
 
 # name -> (module, one-line help)
@@ -42,8 +43,17 @@ def _usage() -> str:
     return "\n".join(lines)
 
 
-def main(argv: list[str] | None = None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, turned into an interrupt so that every ``finally`` and
+    ``except BaseException`` on the way up (the atomic report writer's
+    clean-up) runs before the process exits."""
+
+
+def _on_sigterm(signum, frame):
+    raise Terminated()
+
+
+def _dispatch(argv: list[str]) -> int:
     if not argv or argv[0] in ("-h", "--help"):
         print(_usage())
         return 0 if argv else 2
@@ -56,6 +66,41 @@ def main(argv: list[str] | None = None) -> int:
     parser = _build_parser(name)
     args = parser.parse_args(rest)
     return int(args._module.run(args) or 0)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """The command line; returns the exit status and never lets a Python
+    traceback out: Ctrl-C or SIGTERM -> 130, a file that cannot be read or
+    written -> 3, an unexpected exception (a bug) -> 4 with one line
+    (``DATCOM_PY_DEBUG=1`` prints its traceback)."""
+    from datcom_py.cli.run import INTERNAL, INTERRUPTED, NOT_READ, internal_error_lines
+    from datcom_py.errors import DatcomError
+
+    argv = list(sys.argv[1:] if argv is None else argv)
+    previous = None
+    try:
+        previous = signal.signal(signal.SIGTERM, _on_sigterm)
+    except ValueError:  # not the main thread: leave signals alone
+        pass
+    try:
+        return _dispatch(argv)
+    except KeyboardInterrupt as exc:
+        print(f"datcom-py: {'terminated' if isinstance(exc, Terminated) else 'interrupted'}",
+              file=sys.stderr)
+        return INTERRUPTED
+    except OSError as exc:  # a file of a subcommand that cannot be read or written
+        where = f" {exc.filename}" if exc.filename else ""
+        print(f"datcom-py: cannot use{where}: {exc.strerror or exc}", file=sys.stderr)
+        return NOT_READ
+    except DatcomError as exc:  # a library error a subcommand did not report itself
+        print(f"datcom-py: {exc}", file=sys.stderr)
+        return NOT_READ
+    except Exception as exc:  # noqa: BLE001 - a bug: one line, not a traceback
+        print("\n".join(internal_error_lines(exc)), file=sys.stderr)
+        return INTERNAL
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":  # pragma: no cover

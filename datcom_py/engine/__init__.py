@@ -21,16 +21,23 @@ from __future__ import annotations
 
 import importlib
 import math
+import os
+import traceback
 
 import numpy as np
 
 from datcom_py.checks import flap_span_check, major_errors
-from datcom_py.errors import DatcomError, UnsupportedConfiguration
+from datcom_py.errors import DatcomError, NoMethod, UnsupportedConfiguration
 from datcom_py.flight import (FlightConditionError, FlightConditions, FlightPoint,
                               flight_conditions)
-from datcom_py.results import Block, Cell, CaseResult, Flag, Page, Results
+from datcom_py.results import Block, Cell, CaseResult, Flag, InternalError, Page, Results
 
 METHOD_SETS = ("classical",)
+# Strict mode: an exception in a case that is not a DatcomError (a bug) is
+# re-raised instead of being recorded as the case's internal error. The test
+# suite runs strict (tests/conftest.py sets it); DATCOM_PY_STRICT=1 sets it
+# for a whole process. Read once, here.
+STRICT = os.environ.get("DATCOM_PY_STRICT", "") not in ("", "0")
 RAD = 57.29578  # the Fortran's degrees per radian (COMMON /CONSNT/)
 STATIC_COLUMNS = ("ALPHA", "CD", "CL", "CM", "CN", "CA", "XCP", "CLA", "CMA", "CYB", "CNB", "CLB")
 DERIVATIVES = ("CLA", "CMA", "CYB", "CNB", "CLB")
@@ -280,8 +287,9 @@ def run_case(case, methods: str = "classical") -> CaseResult:
     pages, flight, reason = _input_check(case)
     if flight is None:  # an "aborted" page: the report adds nothing of ours
         pages.append(Page(kind="aborted", caseid=case.caseid, notes=[reason]))
+        message = f"case aborted by the DATCOM input check: {reason}"
         return CaseResult(index=case.index, caseid=case.caseid, pages=pages,
-                          errors=[f"case aborted by the DATCOM input check: {reason}"])
+                          errors=[message], input_error=message)
     config = configuration(case)
     # BUILD adds component pages only when there are several components
     # (routine CHECK); a body alone prints its one page either way.
@@ -323,26 +331,47 @@ def run_case(case, methods: str = "classical") -> CaseResult:
                       errors=errors)
 
 
-def run_deck(deck, methods: str = "classical") -> Results:
+def _failed_case(case, **fields) -> CaseResult:
+    """A case that raised: DATCOM's own input-check pages still print."""
+    try:
+        pages = _input_check(case)[0]
+    except Exception:  # noqa: BLE001 - the case's first exception is the one recorded
+        pages = []
+    return CaseResult(index=case.index, caseid=case.caseid, pages=pages, **fields)
+
+
+def run_deck(deck, methods: str = "classical", *, strict: bool | None = None) -> Results:
     """Every runnable case of ``deck``; a case that fails keeps its error in
-    ``CaseResult.errors`` and the other cases still run."""
+    its ``CaseResult`` and the other cases still run: a declared
+    ``NoMethod`` in ``errors`` (the report marks the case not computed),
+    another ``DatcomError`` (an input the engine refuses) in ``errors`` and
+    ``input_error``, any other exception (a bug) in ``internal_error``,
+    or re-raised when ``strict`` (default: ``STRICT``)."""
     check_methods(methods)
+    strict = STRICT if strict is None else strict
     results = Results(source=deck.file)
     from datcom_py.engine import flaps
     flap_run = flaps.start_run()  # the Fortran's flap state lasts the whole run
-    for case in deck.cases:
-        if not case.runnable:
-            results.cases.append(CaseResult(index=case.index, caseid=case.caseid))
-            continue
-        try:
-            results.cases.append(run_case(case, methods))
-        except Exception as exc:  # one bad case must not stop the deck
-            kind = "" if isinstance(exc, DatcomError) else f"{type(exc).__name__}: "
-            try:
-                pages = _input_check(case)[0]  # DATCOM's own messages still print
-            except Exception:
-                pages = []
-            results.cases.append(CaseResult(index=case.index, caseid=case.caseid,
-                                            pages=pages, errors=[f"{kind}{exc}"]))
-    flaps.end_run(flap_run)
+    try:
+        for case in deck.cases:
+            results.cases.append(_run_one(case, methods, strict))
+    finally:
+        flaps.end_run(flap_run)
     return results
+
+
+def _run_one(case, methods: str, strict: bool) -> CaseResult:
+    if not case.runnable:
+        return CaseResult(index=case.index, caseid=case.caseid)
+    try:
+        return run_case(case, methods)
+    except NoMethod as exc:  # declared: the case is marked not computed
+        return _failed_case(case, errors=[str(exc)])
+    except DatcomError as exc:  # the engine refuses the case's input
+        return _failed_case(case, errors=[str(exc)], input_error=str(exc))
+    except Exception as exc:  # a bug: one bad case must not stop the deck
+        if strict:
+            raise
+        error = InternalError(type(exc).__name__, str(exc),
+                              "".join(traceback.format_exception(exc)))
+        return _failed_case(case, internal_error=error)

@@ -26,8 +26,8 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from datcom_py.engine import build_dynamic
-from datcom_py.errors import UnsupportedConfiguration
-from datcom_py.results import Cell, Page
+from datcom_py.errors import NoMethod, UnsupportedConfiguration
+from datcom_py.results import Cell, Note, Page
 
 # EXPRnn variables (experimental data replacing a method's result) and the
 # components whose pages they change; a page containing one is not computed
@@ -152,11 +152,11 @@ class Build:
         if key not in self.cache:
             try:
                 self.cache[key] = (make(), None)
-            except (UnsupportedConfiguration, NotImplementedError, ValueError) as exc:
+            except NoMethod as exc:
                 self.cache[key] = (None, exc)
         value, error = self.cache[key]
         if error is not None:
-            raise UnsupportedConfiguration(str(error))
+            raise error
         return value
 
     def common(self, config: str, point, ref) -> dict:
@@ -323,7 +323,7 @@ def wing_body_tail_page(config: str):
         blocks = [static_block(columns, f.alpha_deg, f.alpha_given, case.deriv)]
         if down is not None:
             blocks.append(wbt.downwash_block(f.alpha_deg, f.alpha_given, down))
-        return [Page(kind="static", blocks=blocks, notes=not_computed_note(missing),
+        return [Page(kind="static", blocks=blocks, marks=not_computed_note(missing),
                      **build.common(config, point, tails.wing_body[3]))]
     return builder
 
@@ -375,7 +375,7 @@ def section_prologue(build: Build) -> tuple[list[Page], list[str]]:
                     raise UnsupportedConfiguration("no section module for this surface yet")
                 continue
             pages += builder(build)
-        except (UnsupportedConfiguration, NotImplementedError, ValueError) as exc:
+        except NoMethod as exc:
             message = f"{name} SECTION DEFINITION: {exc}"
             errors.append(message)
             pages.append(Page(kind="error", configuration=f"{name} SECTION DEFINITION", title="component",
@@ -402,8 +402,8 @@ def extra_pages_note(case) -> list[Page]:
         kinds.append("AUXILIARY AND PARTIAL OUTPUT")
     if not kinds:
         return []
-    return [Page(kind="note", notes=[f"0*** DATCOM-PY: {', '.join(kinds)} PAGES NOT PRINTED "
-                                     "(NOT IMPLEMENTED YET)"])]
+    return [Page(kind="note", marks=[Note(f"{', '.join(kinds)} PAGES", "NOT IMPLEMENTED YET",
+                                          verb="NOT PRINTED")])]
 
 
 def _dynamic_after(build: Build, config: str, point, pages: list[Page]) -> list[Page]:
@@ -441,7 +441,7 @@ def build_pages(case, flight, helpers, body_point) -> tuple[list[Page], list[str
                     raise UnsupportedConfiguration(reason)
                 computed = builder(build, point)
                 pages += computed + _dynamic_after(build, config, point, computed)
-            except (UnsupportedConfiguration, NotImplementedError, ValueError) as exc:
+            except NoMethod as exc:
                 message = f"{config} MACH {point.mach:.3f}: {exc}"
                 errors.append(message)
                 pages.append(component_error(point, config, case.caseid, message, error_page))

@@ -31,15 +31,15 @@ import math
 
 import numpy as np
 
-from datcom_py.errors import UnsupportedConfiguration
-from datcom_py.results import Block, Cell, Flag, Page
+from datcom_py.errors import NoMethod, UnsupportedConfiguration
+from datcom_py.results import Block, Cell, Flag, Note, Page
 
 DYNAMIC_COLUMNS = ("ALPHA", "CLQ", "CMQ", "CLAD", "CMAD", "CLP", "CYP", "CNP", "CNR", "CLR")
 RAD = 57.29578  # the Fortran's degrees per radian (COMMON /CONSNT/)
 UNUSED = 1.0e-30  # the Fortran's marker of a value never computed: HEADR does not convert it
 # what a method raises where it stops (a marked note page instead of the
 # dynamic page; the static page of the point is kept)
-NOT_COVERED = (UnsupportedConfiguration, NotImplementedError, ValueError)
+NOT_COVERED = (NoMethod,)  # only a declared "no method here" becomes a marked note
 SURFACE_NAMELISTS = {"WING ALONE": ("WGPLNF", "XW", "ALIW", "ZW"),
                      "HORIZONTAL TAIL": ("HTPLNF", "XH", "ALIH", "ZH")}
 
@@ -67,13 +67,12 @@ def _cells(values, flags, n: int, factor: float) -> list[Cell]:
     return out
 
 
-def not_computed_note(missing) -> list[str]:
-    """A marked line naming the columns printed blank because datcom-py
-    lacks their method (DATCOM has one)."""
+def not_computed_note(missing) -> list[Note]:
+    """A mark naming the columns printed blank because datcom-py lacks
+    their method (DATCOM has one: section 7)."""
     if not missing:
         return []
-    return [f"0*** DATCOM-PY: {', '.join(missing)} NOT COMPUTED (DYNAMIC DERIVATIVE METHOD "
-            "NOT IMPLEMENTED)"]
+    return [Note(", ".join(missing), "DYNAMIC DERIVATIVE METHOD NOT IMPLEMENTED", "7")]
 
 
 def dynamic_page(result, flight, deriv: str, common: dict, notes=()) -> Page:
@@ -90,16 +89,16 @@ def dynamic_page(result, flight, deriv: str, common: dict, notes=()) -> Page:
         values, flags = result.columns.get(name, blank)
         table[name] = _cells(values, flags, n, factor)
     rows = [tuple(table[c][i] for c in DYNAMIC_COLUMNS) for i in range(n)]
-    lines = list(notes)
-    lines += not_computed_note(tuple(c for c in DYNAMIC_COLUMNS[1:] if c in result.missing))
-    return Page(kind="dynamic", blocks=[Block("dynamic", DYNAMIC_COLUMNS, rows)], notes=lines,
-                **common)
+    marks = not_computed_note(tuple(c for c in DYNAMIC_COLUMNS[1:] if c in result.missing))
+    return Page(kind="dynamic", blocks=[Block("dynamic", DYNAMIC_COLUMNS, rows)], notes=list(notes),
+                marks=marks, **common)
 
 
 def note_page(config: str, point, exc: Exception) -> Page:
     """In place of a dynamic page our methods do not cover: a marked line."""
-    return Page(kind="note", notes=[f"0*** DATCOM-PY: {config} DYNAMIC DERIVATIVES AT MACH "
-                                    f"{point.mach:.3f} NOT PRINTED ({str(exc).upper()})"])
+    return Page(kind="note", marks=[Note(f"{config} DYNAMIC DERIVATIVES AT MACH {point.mach:.3f}",
+                                         str(exc).upper(), getattr(exc, "section", ""),
+                                         verb="NOT PRINTED")])
 
 
 def _first(result, name: str) -> float:

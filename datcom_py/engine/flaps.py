@@ -35,13 +35,12 @@ import math
 
 import numpy as np
 
-from datcom_py.errors import UnsupportedConfiguration
-from datcom_py.results import Block, Cell, Flag, Page
+from datcom_py.errors import DatcomError, NoMethod, UnsupportedConfiguration
+from datcom_py.results import Block, Cell, Flag, Note, Page
 
 FLAP_TYPES = {1: "PLAIN TRAILING-EDGE", 2: "SINGLE-SLOTTED", 3: "FOWLER", 4: "DOUBLE-SLOTTED",
               5: "SPLIT", 6: "LEADING-EDGE", 7: "LEADING-EDGE SLAT"}
 INCREMENT_COLUMNS = ("DELTA", "D(CL)", "D(CM)", "D(CL MAX)", "D(CD MIN)", "(CLA)D", "(CH)A", "(CH)D")
-NOTE_PREFIX = "0*** DATCOM-PY: "
 UNUSED = 1.0e-30  # the Fortran's value of an input not given
 # the flap state of the deck run in progress (``start_run``), None outside one
 RUN_STATE: contextvars.ContextVar = contextvars.ContextVar("datcom_flap_run", default=None)
@@ -99,7 +98,7 @@ def section_thickness(case, section, namelist: str = "WGSCHR", letter: str = "W"
 
     try:
         return float(deck_section(case, namelist, letter).thickness_ratio)
-    except (UnsupportedConfiguration, ValueError, KeyError):
+    except DatcomError:  # no section of its own (characteristics given), or not readable
         return float(section.thickness_ratio)
 
 
@@ -254,8 +253,8 @@ def flap_page(case, result, common: dict, missing: list[str]) -> Page:
     cdi = induced_block(result, common.pop("alpha_deg"))
     if cdi is not None:
         blocks.append(cdi)
-    notes = [f"{NOTE_PREFIX}{', '.join(missing)} NOT COMPUTED"] if missing else []
-    return Page(kind="highlift", title="symmetric-flap", blocks=blocks, notes=notes, **common)
+    marks = [Note(", ".join(missing))] if missing else []
+    return Page(kind="highlift", title="symmetric-flap", blocks=blocks, marks=marks, **common)
 
 
 def start_run():
@@ -287,9 +286,9 @@ def symmetric_flap_pages(case, flight, point, planform, data, wing_result, ref, 
         flap_type, result = compute_flap(
             case, flight, point, planform, data(point), wing_result, ref, xw=_number(case, "SYNTHS", apex, 0.0),
             incidence=_number(case, "SYNTHS", incidence, 0.0), station_table=state.get("stations", CLEAN_TABLE))
-    except (UnsupportedConfiguration, NotImplementedError, ValueError) as exc:
-        return [Page(kind="note", notes=[f"{NOTE_PREFIX}MACH {point.mach:.3f}: SYMMETRIC FLAP PAGE "
-                                         f"NOT COMPUTED ({str(exc).upper()})"])]
+    except NoMethod as exc:
+        return [Page(kind="note", marks=[Note(f"MACH {point.mach:.3f}: SYMMETRIC FLAP PAGE",
+                                              str(exc).upper(), getattr(exc, "section", ""))])]
     state["stations"] = result.station_table
     missing = [name for name in INCREMENT_COLUMNS[1:] if name not in result.columns]
     page_common = dict(common, alpha_deg=flight.alpha_deg)
@@ -330,9 +329,9 @@ def tail_flap_pages(case, flight, point, tail, tail_result, wing_result, epsilon
             incidence=_flap_number(dict(case.namelists.get("SYNTHS", {})), "ALIH", 0.0),
             station_table=state.get("stations", CLEAN_TABLE), drag_alpha=alpha_drag,
             section_namelist=("HTSCHR", "H"))
-    except (UnsupportedConfiguration, NotImplementedError, ValueError, KeyError) as exc:
-        return [Page(kind="note", notes=[f"{NOTE_PREFIX}MACH {point.mach:.3f}: TAIL SYMMETRIC FLAP PAGE "
-                                         f"NOT COMPUTED ({str(exc).upper()})"])]
+    except NoMethod as exc:
+        return [Page(kind="note", marks=[Note(f"MACH {point.mach:.3f}: TAIL SYMMETRIC FLAP PAGE",
+                                              str(exc).upper(), getattr(exc, "section", ""))])]
     state["stations"] = result.station_table
     missing = [name for name in INCREMENT_COLUMNS[1:] if name not in result.columns]
     return [flap_page(case, result, dict(common, alpha_deg=flight.alpha_deg), missing)]

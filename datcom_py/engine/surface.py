@@ -17,11 +17,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+import re
 
 import numpy as np
 
-from datcom_py.errors import UnsupportedConfiguration
-from datcom_py.results import Block, Cell, Flag, Page
+from datcom_py.errors import CaseInputError, NoMethod, UnsupportedConfiguration
+from datcom_py.results import Block, Cell, Flag, Note, Page
 
 # configuration -> (planform, characteristics namelist, card letter, SYNTHS apex, incidence)
 SURFACES = {
@@ -32,8 +33,8 @@ MACH_COLUMNS = ("MACH", "LIFT-CURVE-SLOPE", "XAC")
 # printed after the INPUT DIMENSIONS line for a cranked or double-delta wing
 # (shared/oracle/lkampoli__ex2 cases 2 and 3, arktools__sprob)
 NOT_STRAIGHT_WARNING = "0*** WARNING *** WING NOT STRAIGHT TAPERED. UNIFORM SECTION ASSUMED."
-TRANSONIC_FAIRING_NOTE = "0*** DATCOM-PY: TRANSONIC WING: THE DATA FAIRING PAGE NOT PRINTED"
-PART_TWO_PANEL_NOTE = "0*** DATCOM-PY: PART PLANFORM PAGE OF A CURVED (TYPE 4) WING NOT PRINTED"
+TRANSONIC_FAIRING_NOTE = Note("TRANSONIC WING: THE DATA FAIRING PAGE", verb="NOT PRINTED")
+PART_TWO_PANEL_NOTE = Note("PART PLANFORM PAGE OF A CURVED (TYPE 4) WING", verb="NOT PRINTED")
 
 
 def _number(case, namelist, name, default=None):
@@ -65,6 +66,8 @@ def deck_section(case, characteristics: str, letter: str):
     leri = _number(case, characteristics, "LERI")
 
     def arr(name):
+        if name not in values:  # XCORD without its partner (parsers.dcm does not check it yet)
+            raise CaseInputError(f"${characteristics} XCORD needs {name}")
         return np.asarray(values[name][:n], dtype=float)
 
     if _number(case, characteristics, "TYPEIN", 1.0) == 2.0:
@@ -150,13 +153,16 @@ def surface_reference(case, planform) -> dict[str, float]:
             "XCG": _number(case, "SYNTHS", "XCG", 0.0), "ZCG": _number(case, "SYNTHS", "ZCG", 0.0)}
 
 
-def not_computed_note(missing: dict[str, str]) -> list[str]:
-    """A marked line under the table naming the columns printed blank
-    because datcom-py lacks their method (DATCOM has one)."""
+def not_computed_note(missing: dict[str, str]) -> list[Note]:
+    """A mark under the table naming the columns printed blank because
+    datcom-py lacks their method (DATCOM has one); ``missing`` maps each
+    column to its reason (which names the handbook section)."""
     if not missing:
         return []
-    reasons = "; ".join(sorted(set(missing.values()))).replace("§", "SECTION ").upper()
-    return [f"0*** DATCOM-PY: {', '.join(missing)} NOT COMPUTED ({reasons})"]
+    reasons = sorted(set(missing.values()))
+    sections = ", ".join(dict.fromkeys(m.group(1) for r in reasons
+                                       for m in re.finditer(r"(?:§|SECTION )\s*(\d[\d.]*\d)", r)))
+    return [Note(", ".join(missing), "; ".join(reasons).replace("§", "SECTION ").upper(), sections)]
 
 
 def _element(case, namelist: str, name: str, index: int):
@@ -401,10 +407,11 @@ def surface_static_page(result, flight, case, common, static_block) -> Page:
     for missing in result.missing:
         columns.setdefault(missing, (np.full(n, np.nan), np.full(n, int(Flag.BLANK))))
     block = static_block(columns, flight.alpha_deg, flight.alpha_given, case.deriv)
-    notes = not_computed_note(result.missing)
+    notes = []
     if "CD0_LINE" in result.scalars:  # HEADR's line under a supersonic two-panel wing (FORMAT 1PE10.3)
         notes.append(f"0**  CD0={result.scalars['CD0_LINE']:10.3E}")
-    return Page(kind="static", blocks=[block], notes=notes, **common)
+    return Page(kind="static", blocks=[block], notes=notes, marks=not_computed_note(result.missing),
+                **common)
 
 
 def surface_alone_pages(case, flight, config: str, helpers) -> tuple[list[Page], list[str]]:
@@ -420,7 +427,7 @@ def surface_alone_pages(case, flight, config: str, helpers) -> tuple[list[Page],
                       reference={k: Cell.number(single(v)) for k, v in ref.items()})
         try:
             result = surface_result(case, flight, config, point, planform, data, ref, options)
-        except (UnsupportedConfiguration, NotImplementedError, ValueError) as exc:
+        except NoMethod as exc:
             message = f"MACH {point.mach:.3f}: {exc}"
             errors.append(message)
             pages.append(error_page(point, config, case.caseid, message))
@@ -434,7 +441,7 @@ def surface_alone_pages(case, flight, config: str, helpers) -> tuple[list[Page],
 
             pages += symmetric_flap_pages(case, flight, point, planform, data, result, ref, common, flap_state)
         if case.part and planform.kind == "curved":
-            pages.append(Page(kind="note", notes=[PART_TWO_PANEL_NOTE]))
+            pages.append(Page(kind="note", marks=[PART_TWO_PANEL_NOTE]))
         elif case.part or flight.regime(point.mach) == "transonic":  # the Fortran's transonic auxiliary page too
             from datcom_py.engine.surface_part import panel_friction, planform_page
 
@@ -443,5 +450,5 @@ def surface_alone_pages(case, flight, config: str, helpers) -> tuple[list[Page],
                                        cd0=result.scalars["CD0"], cf=result.scalars["CF"], panel_cf=panel_cf,
                                        **common))
             if flight.regime(point.mach) == "transonic":
-                pages.append(Page(kind="note", notes=[TRANSONIC_FAIRING_NOTE]))
+                pages.append(Page(kind="note", marks=[TRANSONIC_FAIRING_NOTE]))
     return pages, errors

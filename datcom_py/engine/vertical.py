@@ -25,8 +25,8 @@ import math
 
 import numpy as np
 
-from datcom_py.errors import UnsupportedConfiguration
-from datcom_py.results import Cell, Flag, Page
+from datcom_py.errors import NoMethod, UnsupportedConfiguration
+from datcom_py.results import Cell, Flag, Note, Page
 
 # panel -> (planform namelist, characteristics namelist, section card letter)
 PANELS = {"VERTICAL TAIL": ("VTPLNF", "VTSCHR", "V"), "VENTRAL FIN": ("VFPLNF", "VFSCHR", "F")}
@@ -156,9 +156,9 @@ def vertical_columns(result, n: int) -> dict:
 
 # DAMP: the ventral fin alone's DYNAMIC DERIVATIVES page (its CLP without
 # a vertical tail's page before it) is not observed
-DAMP_NOTE = "0*** DATCOM-PY: DAMP: VENTRAL FIN ALONE DYNAMIC DERIVATIVES NOT PRINTED"
-PART_NOT_STRAIGHT_NOTE = ("0*** DATCOM-PY: PART PLANFORM PAGE OF A PANEL WITHOUT TYPE = 1 NOT PRINTED "
-                          "(ITS INBOARD/OUTBOARD ROWS ARE NOT COMPUTED)")
+DAMP_NOTE = Note("DAMP: VENTRAL FIN ALONE DYNAMIC DERIVATIVES", verb="NOT PRINTED")
+PART_NOT_STRAIGHT_NOTE = Note("PART PLANFORM PAGE OF A PANEL WITHOUT TYPE = 1",
+                              "ITS INBOARD/OUTBOARD ROWS ARE NOT COMPUTED", verb="NOT PRINTED")
 
 
 def part_page(case, name: str, planform, result, ref, common) -> Page:
@@ -196,7 +196,7 @@ def panel_pages(case, flight, point, name: str, planform, section, ref, common, 
     if not case.part:
         return pages
     if result.cf is None:
-        return pages + [Page(kind="note", notes=[PART_NOT_STRAIGHT_NOTE])]
+        return pages + [Page(kind="note", marks=[PART_NOT_STRAIGHT_NOTE])]
     return pages + [part_page(case, name, planform, result, ref, common)]
 
 
@@ -212,7 +212,7 @@ def dynamic_pages(case, flight, point, name: str, result, ref, common, tail_cyb=
     if name == "VERTICAL TAIL":
         tail_cyb = None
     elif tail_cyb is None:
-        return [Page(kind="note", notes=[DAMP_NOTE])]
+        return [Page(kind="note", marks=[DAMP_NOTE])]
     return vertical_tail_alone_dynamic(case, flight, point, result, ref, {**common, "configuration": name},
                                        clp_side_force_slope=tail_cyb)
 
@@ -306,7 +306,7 @@ def vertical_tail_alone_pages(case, flight, helpers) -> tuple[list[Page], list[s
                 computed = [page for name, planform, section in panels
                             for page in panel_pages(case, flight, point, name, planform, section, ref, common,
                                                     static_block, slopes)]
-        except (UnsupportedConfiguration, ValueError) as exc:
+        except NoMethod as exc:
             message = f"MACH {point.mach:.3f}: {exc}"
             errors.append(message)
             pages.append(error_page(point, config, case.caseid, message))

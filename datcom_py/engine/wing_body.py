@@ -27,8 +27,8 @@ import math
 
 import numpy as np
 
-from datcom_py.errors import UnsupportedConfiguration
-from datcom_py.results import Cell, Flag, Page
+from datcom_py.errors import NoMethod, UnsupportedConfiguration
+from datcom_py.results import Cell, Flag, Note, Page
 
 # namelists of a plain wing-body case; any other one adds pages we do not make
 PLAIN_NAMELISTS = {"FLTCON", "OPTINS", "SYNTHS", "BODY", "WGPLNF", "WGSCHR", "SYMFLP"}
@@ -39,16 +39,16 @@ WING_NAMES = ("WGPLNF", "WGSCHR", "XW", "ZW", "ALIW", "WING ALONE")
 TAIL_NAMES = ("HTPLNF", "HTSCHR", "XH", "ZH", "ALIH", "HORIZONTAL TAIL")
 LATERAL_NOTE_REASON = ("WING-BODY CLB OF A WING WITH A < 1 OR A DIHEDRAL BREAK (SSPNDD) "
                        "(SECTION 5.2.2.1)")
-PART_NOTE = ("0*** DATCOM-PY: PART PAGES OF THE WING-BODY (BASIC BODY AND PLANFORM PROPERTIES, "
-             "CLA-B(W) K-W(B)) NOT PRINTED")
-TRANSONIC_AUX_NOTE = ("0*** DATCOM-PY: TRANSONIC WING-BODY: THE CLA-B(W) K-W(B) PAGE AND THE DATA FAIRING PAGE "
-                      "NOT PRINTED")
+PART_NOTE = Note("PART PAGES OF THE WING-BODY (BASIC BODY AND PLANFORM PROPERTIES, CLA-B(W) K-W(B))",
+                 verb="NOT PRINTED")
+TRANSONIC_AUX_NOTE = Note("TRANSONIC WING-BODY: THE CLA-B(W) K-W(B) PAGE AND THE DATA FAIRING PAGE",
+                          verb="NOT PRINTED")
 TRANSONIC_MISSING = {  # no "=" in a note: the report reader would take it for a scalar
     "CLB": "TRANSONIC WING-BODY CLB (EQ. 5.2.2.1-D NEEDS THE SUPERSONIC WING-BODY CLB AT MACH 1.4)"}
-DAMP_NOTE = "0*** DATCOM-PY: DAMP: WING-BODY DYNAMIC DERIVATIVES NOT PRINTED"
+DAMP_NOTE = Note("DAMP: WING-BODY DYNAMIC DERIVATIVES", verb="NOT PRINTED")
 # with DAMP the Fortran ends the PART page with its DYNAMIC DERIVATIVE
 # INCREMENTALS block (lkampoli__ex5), not made here
-PART_DAMP_NOTE = "0*** DATCOM-PY: PART WITH DAMP: THE DYNAMIC DERIVATIVE INCREMENTALS BLOCK NOT PRINTED"
+PART_DAMP_NOTE = Note("PART WITH DAMP: THE DYNAMIC DERIVATIVE INCREMENTALS BLOCK", verb="NOT PRINTED")
 
 
 def _check_supported(case, plain_namelists=PLAIN_NAMELISTS) -> None:
@@ -373,7 +373,7 @@ def transonic_auxiliary_page(case, planform, body_result, ref, common, wing_resu
                          cf=wing.get("CF"), **common)
     page.title = "wing-body"
     page.scalars.update(_part_cells(body_result.properties))
-    page.notes = [TRANSONIC_AUX_NOTE]
+    page.marks = [TRANSONIC_AUX_NOTE]
     return page
 
 
@@ -445,7 +445,7 @@ def wing_body_pages(case, flight, helpers, body_point) -> tuple[list[Page], list
             transonic = flight.regime(point.mach) == "transonic"
             combined = combined_page(case, flight, point, wing_result, body_result, setup, common("WING-BODY"),
                                      static_block)
-        except (UnsupportedConfiguration, NotImplementedError, ValueError) as exc:
+        except NoMethod as exc:
             message = f"MACH {point.mach:.3f}: {exc}"
             errors.append(message)
             pages.append(error_page(point, "WING-BODY", case.caseid, message))
@@ -478,9 +478,9 @@ def wing_body_pages(case, flight, helpers, body_point) -> tuple[list[Page], list
 
             pages.append(part_page(case, flight, point, body_result, wing_result, setup, options, common("WING-BODY")))
             if case.damp:
-                pages.append(Page(kind="note", notes=[PART_DAMP_NOTE]))
+                pages.append(Page(kind="note", marks=[PART_DAMP_NOTE]))
         elif case.part:
-            pages.append(Page(kind="note", notes=[PART_NOTE]))
+            pages.append(Page(kind="note", marks=[PART_NOTE]))
     if not any(p.configuration == "WING-BODY" and p.kind == "static" for p in pages):
         raise UnsupportedConfiguration("; ".join(errors))  # no Mach number covered: the case is not run
     return pages, errors

@@ -24,6 +24,7 @@ import math
 import numpy as np
 
 from datcom_py.methods.classical.wing_body_geometry import ExposedPlanform, WingBodyGeometry
+from datcom_py.results import Note
 
 DEG_PER_RAD = 180.0 / math.pi
 _TAPERS = (0.0, 0.5, 1.0)
@@ -198,8 +199,8 @@ def transonic_columns(body_result, body, geometry: WingBodyGeometry, numbers, *,
     return columns, missing
 
 
-TRANSONIC_PART_NOTE = ("0*** DATCOM-PY: TRANSONIC TWO-PANEL WING-BODY: THE CLA-B(W) K-W(B) LINE OF THE "
-                       "PART PAGES NOT PRINTED (THE FORTRAN PRINTS UNSET VALUES THERE)")
+TRANSONIC_PART_NOTE = Note("TRANSONIC TWO-PANEL WING-BODY: THE CLA-B(W) K-W(B) LINE OF THE PART PAGES",
+                           "THE FORTRAN PRINTS UNSET VALUES THERE", verb="NOT PRINTED")
 
 
 def transonic_pages(case, flight, point, body_result, setup, options, common, static_block):
@@ -230,7 +231,7 @@ def transonic_pages(case, flight, point, body_result, setup, options, common, st
                              panel_cf=(Flag.NA, Flag.NA), **common)
         page.title = "wing-body"
         page.scalars.update(_part_cells(body_result.properties))
-        page.notes = [TRANSONIC_PART_NOTE]
+        page.marks = [TRANSONIC_PART_NOTE]
         pages.append(page)
     return pages
 
@@ -245,7 +246,7 @@ def transonic_page(case, flight, point, body_result, setup, common, static_block
     columns, missing = transonic_columns(body_result, body, geometry, numbers, point=point, ref=ref,
                                          n=len(flight.alpha_deg), effective_dihedral_deg=effective_dihedral(planform))
     block = static_block(columns, flight.alpha_deg, flight.alpha_given, case.deriv)
-    return Page(kind="static", blocks=[block], notes=not_computed_note(missing), **common)
+    return Page(kind="static", blocks=[block], marks=not_computed_note(missing), **common)
 
 
 def part_auxiliary_page(case, planform, body_result, wing_result, ref, options, point, common):

@@ -30,8 +30,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from datcom_py.errors import UnsupportedConfiguration
-from datcom_py.results import Block, Cell, Flag, Page
+from datcom_py.errors import NoMethod, UnsupportedConfiguration
+from datcom_py.results import Block, Cell, Flag, Note, Page
 
 # configuration -> (horizontal tail, vertical tail)
 CONFIGURATIONS = {
@@ -42,10 +42,10 @@ CONFIGURATIONS = {
 }
 TAIL_NAMELISTS = frozenset({"HTPLNF", "HTSCHR", "VTPLNF", "VTSCHR", "VFPLNF"})
 DOWNWASH_COLUMNS = ("ALPHA", "Q/QINF", "EPSLON", "D(EPSLON)/D(ALPHA)")
-BUILD_NOTE = "0*** DATCOM-PY: BUILD: COMPONENT PAGES OF THE WING-BODY-TAIL CONFIGURATION NOT PRINTED"
-PART_NOTE = "0*** DATCOM-PY: PART: AUXILIARY PAGES OF THE WING-BODY-TAIL CONFIGURATION NOT PRINTED"
-TRIM_NOTE = "0*** DATCOM-PY: TRIM: WING-BODY-TAIL TRIM PAGES NOT PRINTED"
-FLAP_NOTE = "0*** DATCOM-PY: SYMFLP: WING-BODY-TAIL FLAP PAGES NOT PRINTED"
+BUILD_NOTE = Note("BUILD: COMPONENT PAGES OF THE WING-BODY-TAIL CONFIGURATION", verb="NOT PRINTED")
+PART_NOTE = Note("PART: AUXILIARY PAGES OF THE WING-BODY-TAIL CONFIGURATION", verb="NOT PRINTED")
+TRIM_NOTE = Note("TRIM: WING-BODY-TAIL TRIM PAGES", verb="NOT PRINTED")
+FLAP_NOTE = Note("SYMFLP: WING-BODY-TAIL FLAP PAGES", verb="NOT PRINTED")
 
 
 def _value(case, namelist, name, default=0.0):
@@ -469,7 +469,7 @@ def _flap_pages(case, flight, point, tails: TailSetup, ref, down, common) -> lis
     from datcom_py.engine.flaps import tail_flap_pages
 
     if tails.horizontal is None or not tails.with_horizontal or down is None:
-        return [Page(kind="note", notes=[FLAP_NOTE])]
+        return [Page(kind="note", marks=[FLAP_NOTE])]
     wing, data = tails.wing_body[1:3]
     wing_result = surface.surface_result(case, flight, "WING ALONE", point, wing, data, ref, tails.wing_options,
                                          with_body=True)
@@ -501,7 +501,7 @@ def configuration_pages(case, flight, config, helpers, body_point) -> tuple[list
                 raise UnsupportedConfiguration(f"{flight.regime(point.mach)} wing-body-tail methods "
                                                "are not implemented yet")
             columns, down, missing = configuration_columns(case, flight, point, tails, body_point)
-        except (UnsupportedConfiguration, NotImplementedError, ValueError) as exc:
+        except NoMethod as exc:
             message = f"MACH {point.mach:.3f}: {exc}"
             errors.append(message)
             pages.append(error_page(point, config, case.caseid, message))
@@ -510,15 +510,15 @@ def configuration_pages(case, flight, config, helpers, body_point) -> tuple[list
         if down is not None:
             blocks.append(downwash_block(flight.alpha_deg, flight.alpha_given, down))
         pages += build_dynamic.body_warning_pages(build, point)  # DYNBOD's, before the point's page
-        pages.append(Page(kind="static", blocks=blocks, notes=not_computed_note(missing), **common))
+        pages.append(Page(kind="static", blocks=blocks, marks=not_computed_note(missing), **common))
         pages += build_dynamic.dynamic_pages(build, config, point, common)
         for flag, note in ((case.build, BUILD_NOTE), (case.part, PART_NOTE)):
             if flag:
-                pages.append(Page(kind="note", notes=[note]))
+                pages.append(Page(kind="note", marks=[note]))
         if case.has("SYMFLP"):  # the Fortran's flap page precedes its trim pages
             pages += _flap_pages(case, flight, point, tails, ref, down, common)
         if case.trim:
-            pages.append(Page(kind="note", notes=[TRIM_NOTE]))
+            pages.append(Page(kind="note", marks=[TRIM_NOTE]))
     if not any(p.configuration == config and p.kind == "static" for p in pages):
         raise UnsupportedConfiguration("; ".join(errors))
     return pages, errors

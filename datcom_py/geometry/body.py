@@ -31,6 +31,7 @@ from typing import Mapping
 import numpy as np
 
 from datcom_py.charts.fortran_tables import trapezoid
+from datcom_py.errors import CaseInputError
 from datcom_py.methods.classical.body_tables import (
     cone_frustum_volume,
     resample,
@@ -46,7 +47,7 @@ def _given(values: Mapping, name: str, count: int) -> np.ndarray | None:
     if not seq or math.isnan(seq[0]):
         return None
     if len(seq) < count or any(math.isnan(v) for v in seq):
-        raise ValueError(f"$BODY {name} gives {len(seq)} of the NX={count} stations")
+        raise CaseInputError(f"$BODY {name} gives {len(seq)} of the NX={count} stations")
     return np.asarray(seq, dtype=float)
 
 
@@ -150,15 +151,15 @@ class BodyGeometry:
     def from_namelist(cls, values: Mapping) -> "BodyGeometry":
         """Build from ``Case.namelists["BODY"]`` (lengths already in feet)."""
         if "NX" not in values:
-            raise ValueError("$BODY needs NX, the number of stations")
+            raise CaseInputError("$BODY needs NX, the number of stations")
         nx = int(float(values["NX"]) + 0.5)
         if nx < 2:
-            raise ValueError(f"$BODY NX={nx}: a body needs at least two stations")
+            raise CaseInputError(f"$BODY NX={nx}: a body needs at least two stations")
         x = _given(values, "X", nx)
         if x is None:
-            raise ValueError("$BODY needs the stations X")
+            raise CaseInputError("$BODY needs the stations X")
         if np.any(np.diff(x) < 0.0):
-            raise ValueError("$BODY stations X must not decrease")
+            raise CaseInputError("$BODY stations X must not decrease")
         nose_x = float(x[0]) if abs(x[0]) > 1.0e-30 else 0.0
         x = x - nose_x
         ellip = _scalar(values, "ELLIP", 1.0)
@@ -306,7 +307,7 @@ def _complete_sections(r, s, p, ellip: float):
         return r, s, p
     if r is not None and s is not None and p is not None:
         return r * math.sqrt(ellip), s, p
-    raise ValueError(
+    raise CaseInputError(
         "$BODY is not adequately defined: give X with R, or X with S, "
         "or X with R, S and P together"
     )

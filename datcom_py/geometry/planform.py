@@ -33,6 +33,8 @@ import math
 from dataclasses import dataclass
 from typing import Mapping
 
+from datcom_py.errors import CaseInputError
+
 #: Panel kinds in the order of the namelist variable TYPE (1., 2., 3., 4.).
 KINDS = ("straight", "double-delta", "cranked", "curved")
 
@@ -69,13 +71,13 @@ class Planform:
         if self.kind not in KINDS:
             raise ValueError(f"planform kind must be one of {KINDS}, not {self.kind!r}")
         if self.chord_root <= 0 or self.semi_span <= 0:
-            raise ValueError("planform needs a positive root chord and semi-span")
+            raise CaseInputError("planform needs a positive root chord and semi-span")
         if not 0 < self.semi_span_exposed <= self.semi_span * (1 + 1e-9):
-            raise ValueError("exposed semi-span must lie in (0, semi-span]")
+            raise CaseInputError("exposed semi-span must lie in (0, semi-span]")
         if (self.chord_break is None) != (self.semi_span_outboard is None):
-            raise ValueError("a planform with an outboard panel needs both CHRDBP and SSPNOP")
+            raise CaseInputError("a planform with an outboard panel needs both CHRDBP and SSPNOP")
         if self.kind in ("cranked", "double-delta") and self.semi_span_outboard is None:
-            raise ValueError(f"a {self.kind} planform needs CHRDBP and SSPNOP")
+            raise CaseInputError(f"a {self.kind} planform needs CHRDBP and SSPNOP")
 
     # ------------------------------------------------------------------ input
     @classmethod
@@ -101,11 +103,11 @@ class Planform:
 
         for name in ("CHRDR", "CHRDTP", "SSPN"):
             if get(name) is None:
-                raise ValueError(f"planform namelist lacks {name}")
+                raise CaseInputError(f"planform namelist lacks {name}")
         # An absent TYPE reads as DATCOM's "unused" (about zero): straight.
         type_code = max(1, int(round(get("TYPE", 1.0))))
         if type_code > len(KINDS):
-            raise ValueError(f"planform TYPE must be 1, 2, 3 or 4, not {type_code}")
+            raise CaseInputError(f"planform TYPE must be 1, 2, 3 or 4, not {type_code}")
         kind = KINDS[type_code - 1]
         semi_span = get("SSPN")
         # WTGEOM: SSPNOP below ten times "unused" (so 0 too) means one panel.

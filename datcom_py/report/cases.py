@@ -10,6 +10,7 @@ from datcom_py.report.auxiliary import auxiliary_lines
 from datcom_py.report.dynamic import dynamic_lines
 from datcom_py.report.flaps import flap_lines
 from datcom_py.report.header import CONTROL_CODES, card_line
+from datcom_py.report.notes import mark_lines
 from datcom_py.report.planform import coordinate_lines, planform_lines, wing_body_lines
 from datcom_py.report.section import section_lines
 from datcom_py.report.page import STATIC_SUBTITLE, STATIC_TITLE, flight_lines
@@ -103,8 +104,8 @@ def case_lines(case, result, deck) -> list[str]:
             lines += page.notes
         elif page.kind == "error":
             lines += error_page_lines(page, units, scale)
-        elif page.kind == "note":  # a line printed as it stands
-            lines += page.notes
+        elif page.kind == "note":  # datcom-py's marks, or lines printed as they stand
+            lines += mark_lines(page) + page.notes
         elif writer in (static_lines, dynamic_lines):
             lines += writer(page, units, case.deriv, scale)
         elif writer is section_lines:
@@ -117,4 +118,7 @@ def case_lines(case, result, deck) -> list[str]:
             lines += writer(page, units, scale)
     if result.errors and not computed:  # (an "aborted" page counts as computed)
         lines += error_note(result.errors)
+    error = getattr(result, "internal_error", None)
+    if error is not None and not computed:  # a bug, said as such: not an aerodynamic note
+        lines += error_note([f"internal error (a bug in datcom-py): {error.type}: {error.message}"])
     return lines

@@ -20,6 +20,7 @@ which it prints between the table and the footnotes.
 from __future__ import annotations
 
 from datcom_py.report.fmt import Field, row
+from datcom_py.report.notes import mark_lines
 from datcom_py.report.page import STATIC_TITLE, flight_lines
 from datcom_py.report.static import NA_NOTE, NDM_NOTE, page_heading
 from datcom_py.report.static import table_rows as static_table_rows
@@ -70,5 +71,6 @@ def dynamic_lines(page: Page, units: PrintUnits, deriv: str = "DEG",
         lines.append(NDM_NOTE)
     if Flag.NA in seen:
         lines.append(NA_NOTE)
+    lines += mark_lines(page)
     lines += [n for n in page.notes if n.rstrip() not in COMBINATION_NOTES]
     return lines

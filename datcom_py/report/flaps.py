@@ -82,4 +82,4 @@ def flap_lines(page: Page, units: PrintUnits, scale: float = 1.0) -> list[str]:
     cdi = next((b for b in page.blocks if b.name == "cdi"), None)
     if cdi is not None:
         lines += [HINGE_NOTE, ""] + _cdi_lines(cdi)
-    return lines + footnotes(seen, page.notes, NDM_NOTE, NA_NOTE)  # the flap page's own texts
+    return lines + footnotes(seen, page.notes, NDM_NOTE, NA_NOTE, marks=page.marks)  # the flap page's own texts

@@ -9,7 +9,10 @@ apart; coordinates F8.5 columns ending at fixed positions).
 
 from __future__ import annotations
 
+import math
+
 from datcom_py.report.fmt import Field, fixed, row, sci, sci0
+from datcom_py.report.notes import mark_lines
 from datcom_py.report.page import AUX_SUBTITLE, AUX_TITLE, flight_lines
 from datcom_py.report.section import TITLE, TITLES
 from datcom_py.report.static import NA_NOTE, page_heading
@@ -61,7 +64,9 @@ def coordinate_lines(page: Page) -> list[str]:
     for cells in page.block("coordinates").rows:
         text = ""
         for cell, end in zip(cells, COORDINATE_ENDS):
-            text += f"{cell.value:.5f}".rjust(end - len(text))
+            # a missing or non-finite coordinate prints blank, never as a number
+            shown = cell.is_value and math.isfinite(cell.value)
+            text += (f"{cell.value:.5f}" if shown else "").rjust(end - len(text))
         lines.append(text)
     return lines
 
@@ -153,4 +158,4 @@ def wing_body_lines(page: Page, units: PrintUnits, scale: float = 1.0) -> list[s
     if any(block.name == "carryover" for block in page.blocks):  # the PART page that follows
         lines += page_heading(AUX_TITLE, AUX_SUBTITLE, page) + flight_lines(page, units, scale)
         lines += carryover_lines(page)
-    return lines + list(page.notes) + ["1"]
+    return lines + mark_lines(page) + list(page.notes) + ["1"]

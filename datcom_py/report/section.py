@@ -9,6 +9,8 @@ Mach number exceeds the section's crest-critical Mach number.
 
 from __future__ import annotations
 
+import math
+
 from datcom_py.results import Flag, Page
 
 TITLE = "1" + " " * 29 + "AUTOMATED STABILITY AND CONTROL METHODS PER APRIL 1976 VERSION OF DATCOM   "
@@ -24,7 +26,10 @@ EXCEEDED = "0" + " " * 36 + "*** CREST CRITICAL MACH NUMBER EXCEEDED ***"
 
 
 def _f(cell, width: int, decimals: int) -> str:
-    if cell is None or not cell.is_value:
+    """A value in Fw.d; a missing one blank (``NDM`` where DATCOM has no
+    method), as the Fortran prints this page; a value that is not finite
+    prints as a missing one, never as a number."""
+    if cell is None or not cell.is_value or not math.isfinite(cell.value):
         text = "NDM" if cell is not None and cell.flag is Flag.NDM else ""
         return text.rjust(width)
     text = f"{cell.value:{width}.{decimals}f}"

@@ -9,6 +9,7 @@ missing value prints as an A4 word NDM / NA / blank in the field's width).
 from __future__ import annotations
 
 from datcom_py.report.fmt import Field, row
+from datcom_py.report.notes import note_line
 from datcom_py.report.page import (STATIC_SUBTITLE, STATIC_TITLE, caseid_line,
                                    configuration_line, flight_lines)
 from datcom_py.report.units import PrintUnits
@@ -59,11 +60,12 @@ def table_rows(block, columns=STATIC_COLUMNS, spec=_ROW) -> tuple[list[str], set
     return lines, seen
 
 
-def footnotes(seen: set[Flag], notes, ndm: str = NDM_NOTE, na: str = NA_NOTE) -> list[str]:
+def footnotes(seen: set[Flag], notes, ndm: str = NDM_NOTE, na: str = NA_NOTE,
+              marks=()) -> list[str]:
     """The NDM and NA footnotes (texts ``ndm``, ``na``) for the markers a
-    page used, then its notes."""
+    page used, then datcom-py's ``marks`` (``results.Note``), then its notes."""
     lines = [note for flag, note in ((Flag.NDM, ndm), (Flag.NA, na)) if flag in seen]
-    return lines + list(notes)
+    return lines + [note_line(mark) for mark in marks] + list(notes)
 
 
 def static_lines(page: Page, units: PrintUnits, deriv: str = "DEG", scale: float = 1.0) -> list[str]:
@@ -76,7 +78,7 @@ def static_lines(page: Page, units: PrintUnits, deriv: str = "DEG", scale: float
         if block.name == "downwash":
             lines += downwash_lines(block)
             seen.update(c.flag for cells in block.rows for c in cells)
-    return lines + footnotes(seen, page.notes)
+    return lines + footnotes(seen, page.notes, marks=page.marks)
 
 
 def downwash_lines(block) -> list[str]:
