@@ -32,11 +32,15 @@ def run(args: argparse.Namespace) -> int:
             print(f"datcom-py parity: no such report: {name}", file=sys.stderr)
             return 2
     try:
-        report = compare(read_report(Path(args.reference)), read_report(Path(args.ours)),
-                         keep_differences=max(args.differences, 0))
-    except ReportError as exc:
+        reports = [read_report(Path(name)) for name in (args.reference, args.ours)]
+    except (ReportError, OSError) as exc:
         print(f"datcom-py parity: {exc}", file=sys.stderr)
         return 1
+    for name, read in zip((args.reference, args.ours), reports):
+        if not any(p.blocks or p.scalars for case in read.cases for p in case.pages):  # 0/0 is no 100 %
+            print(f"datcom-py parity: {name}: not a datcom.out report (no table or value found)", file=sys.stderr)
+            return 1
+    report = compare(*reports, keep_differences=max(args.differences, 0))
     if args.json:
         import json
 

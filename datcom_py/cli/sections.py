@@ -10,6 +10,7 @@ the improved set has no method of its own, ``=classical`` is printed.
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from datcom_py.errors import DatcomError
@@ -98,19 +99,19 @@ def _render(rows) -> list[str]:
 
 def run(args) -> int:
     if not args.designations and not args.coords:
-        print("datcom-py sections: give NACA designations and/or --coords FILE")
+        print("datcom-py sections: give NACA designations and/or --coords FILE", file=sys.stderr)
         return 2
     status = 0
     for text in args.designations:
         try:
             print("\n".join(_designation_lines(text, args.mach, args.reynolds)))
         except DatcomError as exc:
-            print(f"datcom-py sections: {exc}")
+            print(f"datcom-py sections: {exc}", file=sys.stderr)
             status = 1
     for path in args.coords:
         try:
             print("\n".join(_coords_lines(path, args.mach, args.reynolds)))
         except (DatcomError, OSError) as exc:
-            print(f"datcom-py sections: {path}: {exc}")
+            print(f"datcom-py sections: {path}: {exc}", file=sys.stderr)
             status = 1
     return status

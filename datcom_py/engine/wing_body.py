@@ -247,7 +247,7 @@ def _combined_page(case, flight, point, wing_result, body_result, setup, common,
 
     columns, missing = wing_body_columns(case, flight, point, wing_result, body_result, setup)
     block = static_block(columns, flight.alpha_deg, flight.alpha_given, case.deriv)
-    return Page(kind="static", blocks=[block], notes=not_computed_note(missing), **common)
+    return Page(kind="static", blocks=[block], marks=not_computed_note(missing), **common)
 
 
 def _transonic_combined_page(case, flight, point, wing_result, body_result, setup, common, static_block) -> Page:
@@ -293,7 +293,7 @@ def _transonic_combined_page(case, flight, point, wing_result, body_result, setu
     for name in missing:
         columns[name] = (np.full(len(alpha), np.nan), np.full(len(alpha), int(Flag.BLANK)))
     block = static_block(columns, flight.alpha_deg, flight.alpha_given, case.deriv)
-    return Page(kind="static", blocks=[block], notes=not_computed_note(missing), **common)
+    return Page(kind="static", blocks=[block], marks=not_computed_note(missing), **common)
 
 
 def _transonic_cm0(case, point, planform, body, numbers, data):

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from datcom_py.errors import DatcomError
 from datcom_py.geometry.airfoils import Designation, Section
 
 RAD = 57.2957795  # deg per rad, the Fortran's CONSNT block (DATA CONST)
@@ -91,6 +92,9 @@ def _five_digit_m(p: float) -> float:
 def five_digit(des: Designation, x32: np.ndarray) -> Section:
     """NACA LPQxx on the stations ``x32`` (Fortran COORD5), Q = 1 the reflex line."""
     lead, pos, reflex = des.digits[0], des.digits[1], des.digits[2]
+    if pos == 0:  # the mean line's cubic has its maximum at 0.05 * P: P = 0 is no mean line
+        raise DatcomError(f"NACA 5-digit {''.join(map(str, des.digits))}: the second digit "
+                          "(position of the maximum camber, P) must be 1 or more")
     t = des.thickness
     p32 = np.float32(pos) * np.float32(0.1) / np.float32(2.0)
     p = float(p32)

@@ -24,6 +24,7 @@ from __future__ import annotations
 import pytest
 
 from comparisons.parity import compare
+from datcom_py.report.notes import note_line
 from datcom_py.results import CaseResult, Results
 from tests.support import ORACLE, ORACLE_GEN, require_shared
 
@@ -131,4 +132,5 @@ def test_wing_body_tail_without_build_has_its_dynamic_page_or_a_marked_note():
     kinds = [p.kind for p in pages]
     assert "dynamic" in kinds
     assert all(pages[i - 1].kind == "static" for i, k in enumerate(kinds) if k == "dynamic")
-    assert not any("DAMP: WING-BODY-TAIL DYNAMIC DERIVATIVES NOT PRINTED" in n for p in pages for n in p.notes)
+    assert not any("DAMP: WING-BODY-TAIL DYNAMIC DERIVATIVES NOT PRINTED" in note_line(m)
+                   for p in pages for m in p.marks)

@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 
 from comparisons.parity import values_match
+from datcom_py.report.notes import note_line
 from datcom_py.engine import run_deck
 from datcom_py.engine.dynamic import UNUSED, dynamic_page, tail_without_wing
 from datcom_py.flight import flight_conditions
@@ -147,7 +148,7 @@ def test_hypersonic_body_keeps_its_static_page_and_marks_the_dynamic_one():
     deck = read_deck(text, file="hypersonic.dcm")
     pages = run_deck(deck).cases[0].pages
     assert [p.kind for p in pages if p.kind in ("static", "dynamic", "note")] == ["static", "note"]
-    assert "BODY ALONE DYNAMIC DERIVATIVES AT MACH 2.000 NOT PRINTED" in pages[-1].notes[0]
+    assert "BODY ALONE DYNAMIC DERIVATIVES AT MACH 2.000 NOT PRINTED" in note_line(pages[-1].marks[0])
     report = format_report(deck, run_deck(deck))
     assert "CHARACTERISTICS AT ANGLE OF ATTACK" in report
     assert "DYNAMIC DERIVATIVES (PER" not in report and "0*** DATCOM-PY: BODY ALONE DYNAMIC" in report

@@ -14,6 +14,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from datcom_py.report.notes import note_line
 from datcom_py.engine.dynamic import (combination_derivatives, tail_combination_dynamic,
                                       vertical_tail_derivatives)
 from datcom_py.flight import flight_conditions
@@ -99,4 +100,4 @@ def test_wing_body_horizontal_tail_without_its_pitching_inputs_is_a_marked_note(
     parts = {k: as_result(pages[k]) for k in ("WB", "H")}
     out = tail_combination_dynamic("WING-BODY-HORIZONTAL TAIL", flight.points[0], flight, "RAD",
                                    {"configuration": "WING-BODY-HORIZONTAL TAIL"}, parts)
-    assert [p.kind for p in out] == ["note"] and "DNPWBT" in out[0].notes[0]
+    assert [p.kind for p in out] == ["note"] and "DNPWBT" in note_line(out[0].marks[0])

@@ -20,6 +20,7 @@ from __future__ import annotations
 import pytest
 
 from comparisons.parity import values_match
+from datcom_py.report.notes import note_line
 from datcom_py.engine import run_deck
 from datcom_py.report import format_report
 from parsers.dcm import read_deck
@@ -130,7 +131,7 @@ def test_types_without_a_method_get_a_marked_note_not_numbers():
     for case in results.cases:
         flap_type = int(deck.cases[case.index - 1].get("SYMFLP", "FTYPE"))
         highlift = [p for p in case.pages if p.kind == "highlift"]
-        notes = [n for p in case.pages if p.kind == "note" for n in p.notes if "SYMMETRIC FLAP" in n]
+        notes = [m for p in case.pages if p.kind == "note" for m in p.marks if "SYMMETRIC FLAP" in note_line(m)]
         if flap_type in (1, 2, 3, 5):
             assert len(highlift) == 2 and not notes
         else:

@@ -13,6 +13,7 @@ from __future__ import annotations
 import pytest
 
 from comparisons.parity import compare
+from datcom_py.report.notes import note_line
 from datcom_py.cli import main
 from datcom_py.engine import run_case, run_deck
 from datcom_py.errors import UnsupportedConfiguration
@@ -176,7 +177,7 @@ def test_part_adds_the_auxiliary_pages_and_damp_the_dynamic_pages(tmp_path):
     folder = require_shared(ORACLE_GEN / "gen_wingbody_003")
     deck, results = _run("PART\nDAMP\n" + folder.joinpath("input.dcm").read_text())
     pages = results.cases[0].pages
-    notes = [n for p in pages if p.kind == "note" for n in p.notes]
+    notes = [note_line(m) for p in pages if p.kind == "note" for m in p.marks]
     assert not any("PART PAGES" in n for n in notes)
     kinds = [p.kind for p in pages if p.kind in ("static", "dynamic", "auxiliary")]
     assert kinds == ["static", "dynamic", "auxiliary"] * 2

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import pytest
 
+from datcom_py.report.notes import note_line
 from datcom_py.engine import run_deck
 from datcom_py.engine.wing_body import TRANSONIC_AUX_NOTE
 from datcom_py.report import format_report
@@ -70,4 +71,4 @@ def test_transonic_wing_body_auxiliary_page_matches_the_fortran(name):
                                          strict=True):
             unit = 10.0 ** (int(ref_value.split("E")[1]) - 3)  # one unit of the last printed digit (E10.3)
             assert abs(float(mine_value) - float(ref_value)) <= max(0.005 * abs(float(ref_value)), unit)
-        assert TRANSONIC_AUX_NOTE in mine
+        assert note_line(TRANSONIC_AUX_NOTE) in mine

@@ -68,7 +68,10 @@ def fit_ellipse(x, y) -> np.ndarray:
     d1 = np.column_stack([u * u, u * v, v * v])  # quadratic part, eq. 0.32
     d2 = np.column_stack([u, v, np.ones_like(u)])  # linear part
     s1, s2, s3 = d1.T @ d1, d1.T @ d2, d2.T @ d2  # eq. 0.33
-    t = -np.linalg.solve(s3, s2.T)
+    try:
+        t = -np.linalg.solve(s3, s2.T)
+    except np.linalg.LinAlgError as exc:  # the points lie on a line (a section of zero thickness)
+        raise DatcomError("no ellipse fits these points (they lie on a line)") from exc
     m = s1 + s2 @ t
     c1_inv = np.array([[0.0, 0.0, 0.5], [0.0, -1.0, 0.0], [0.5, 0.0, 0.0]])
     vals, vecs = np.linalg.eig(c1_inv @ m)  # eq. 0.34
