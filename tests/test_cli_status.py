@@ -88,7 +88,7 @@ def test_status_1_a_value_that_is_not_finite_is_marked_and_named(tmp_path, capsy
     err = _err_lines(capsys)
     for mach in ("0.380", "0.590", "0.600"):
         assert (f"{deck}: case 1 ({BODY_ID}): warning: static page BODY ALONE at MACH {mach}: "
-                "CLA, CMA, CYB, CNB not finite (printed NaN, not a number)") in err
+                "CLA, CMA, CYB, CNB not finite (marked, not printed as a number)") in err
     assert err[-1].endswith("1 of 1 case run, 0 pages computed, 3 pages marked, 0 errors")
 
 

@@ -40,6 +40,8 @@ def _usage() -> str:
     lines = ["usage: datcom-py DECK.dcm [-o PATH] | datcom-py COMMAND ...", "", "commands:"]
     for name, (_, help_text) in COMMANDS.items():
         lines.append(f"  {name:<10} {help_text}")
+    lines += ["", "datcom-py run --help lists the exit status of a run (0 computed, 1 pages marked,",
+              "2 input errors, 3 deck unreadable or report unwritable, 4 internal error, 130 interrupted)."]
     return "\n".join(lines)
 
 

@@ -19,6 +19,7 @@ import os
 from pathlib import Path
 import sys
 import tempfile
+import warnings
 
 DIALECTS = ("auto", "usaf", "datcomplus")
 OK, MARKED, INPUT_ERRORS, NOT_READ, INTERNAL, INTERRUPTED = 0, 1, 2, 3, 4, 130
@@ -171,7 +172,8 @@ def _non_finite_columns(page) -> list[str]:
 
     names = [name for block in page.blocks for i, name in enumerate(block.columns)
              if any(i < len(row) and bad(row[i]) for row in block.rows)]
-    names += [name for name, cell in page.scalars.items() if bad(cell)]
+    singles = {**page.condition, **page.reference, **page.scalars}
+    names += [name for name, cell in singles.items() if bad(cell)]
     return list(dict.fromkeys(names))
 
 
@@ -215,7 +217,7 @@ def tally_case(deck_path, case, result, tally: Tally) -> None:
         warnings += marks
         if columns:
             warnings.append(f"{_page_name(page)}: {', '.join(columns)} not finite "
-                            "(printed NaN, not a number)")
+                            "(marked, not printed as a number)")
         if marks or columns or page.kind == "error":
             tally.marked += 1
         elif page.kind != "note":
@@ -265,7 +267,9 @@ def _run(deck_path, output, methods: str, dialect: str, tally: Tally) -> None:
     tally.errors += len(deck.errors)
     if deck.errors or not all(case.runnable for case in deck.cases):
         tally.raise_status(INPUT_ERRORS)
-    results = run_deck(deck, methods=methods)
+    with warnings.catch_warnings():  # numpy's overflow / invalid-value warnings:
+        warnings.simplefilter("ignore", RuntimeWarning)  # what they flag is named below
+        results = run_deck(deck, methods=methods)
     by_index = {r.index: r for r in results.cases}
     for case in deck.cases:
         tally_case(deck_path, case, by_index.get(case.index), tally)

@@ -112,6 +112,7 @@ def run(args) -> int:
         try:
             print("\n".join(_coords_lines(path, args.mach, args.reynolds)))
         except (DatcomError, OSError) as exc:
-            print(f"datcom-py sections: {path}: {exc}", file=sys.stderr)
+            reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
+            print(f"datcom-py sections: {path}: {reason}", file=sys.stderr)
             status = 1
     return status
