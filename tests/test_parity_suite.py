@@ -128,9 +128,11 @@ def test_parity_at_least_floor(folder: Path, summary: ParitySummary) -> None:
     try:
         outcome = run_folder(folder)
     except Exception as exc:  # a crash of the chain on this deck
+        from datcom_py.errors import DatcomError
+
         summary.add(Outcome(name, False, floor=float(FLOORS.get(name, 0.0)),
                             reason=f"crash: {type(exc).__name__}: {exc}"))
-        if floored:
+        if floored or not isinstance(exc, DatcomError):  # a bug (the engine runs strict) fails
             raise
         return
     summary.add(outcome)
