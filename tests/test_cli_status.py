@@ -70,7 +70,7 @@ def test_status_1_a_case_without_method_is_marked_and_the_others_run(tmp_path, c
     assert _pages(report) == 3
     assert "DATCOM-PY ERROR *** THIS CASE WAS NOT COMPUTED" in report
     err = _err_lines(capsys)
-    assert err[0] == (f"{deck}: case 2 ({VTAIL_ID}): MACH 2.000: supersonic vertical tail methods "
+    assert err[0] == (f"{deck}: case 2 ({VTAIL_ID}): not computed: MACH 2.000: supersonic vertical tail methods "
                       "are not implemented yet; MACH 2.500: supersonic vertical tail methods are "
                       "not implemented yet")
     assert err[-1] == (f"datcom-py: wrote {deck.with_name('datcom.out')}: 2 of 2 cases run, "
@@ -163,8 +163,12 @@ def test_status_4_an_internal_error_names_the_case_and_the_others_run(tmp_path, 
     assert "0    internal error (a bug in datcom-py): ZeroDivisionError: division by zero" in report
     err = capsys.readouterr().err
     assert f"{deck}: internal error in case 1 ({BODY_ID}): ZeroDivisionError: division by zero" in err
-    assert "Traceback" not in err
+    assert "Traceback" not in err and "DATCOM_PY_DEBUG=1 prints its traceback" in err
     assert err.splitlines()[-1].endswith("1 of 2 cases run, 3 pages computed, 0 pages marked, 1 error")
+    monkeypatch.setenv("DATCOM_PY_DEBUG", "1")  # then the case's traceback is printed
+    assert main([str(deck)]) == 4
+    err = capsys.readouterr().err
+    assert "Traceback" in err and "_zero_division" in err
 
 
 def test_strict_mode_raises_the_bug_and_records_it_otherwise(monkeypatch):

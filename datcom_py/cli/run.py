@@ -206,7 +206,7 @@ def tally_case(deck_path, case, result, tally: Tally) -> None:
         return
     tally.cases_run += 1
     for message in result.errors:  # declared "no method here": marked pages
-        tally.lines.append(f"{label}: {message}")
+        tally.lines.append(f"{label}: not computed: {message}")
     pages = [p for p in result.pages if p.kind not in CHECK_KINDS]
     if result.errors and not pages:  # the whole case marked not computed
         tally.marked += 1
@@ -273,6 +273,9 @@ def _run(deck_path, output, methods: str, dialect: str, tally: Tally) -> None:
     by_index = {r.index: r for r in results.cases}
     for case in deck.cases:
         tally_case(deck_path, case, by_index.get(case.index), tally)
+    if tally.status == INTERNAL and not debugging():
+        tally.lines.append("datcom-py: an internal error is a bug in datcom-py; "
+                           "DATCOM_PY_DEBUG=1 prints its traceback")
     target = Path(output) if output else Path(deck_path).with_name("datcom.out")
     try:
         text = format_report(deck, results)

@@ -74,7 +74,10 @@ def fit_ellipse(x, y) -> np.ndarray:
         raise DatcomError("no ellipse fits these points (they lie on a line)") from exc
     m = s1 + s2 @ t
     c1_inv = np.array([[0.0, 0.0, 0.5], [0.0, -1.0, 0.0], [0.5, 0.0, 0.0]])
-    vals, vecs = np.linalg.eig(c1_inv @ m)  # eq. 0.34
+    try:
+        vals, vecs = np.linalg.eig(c1_inv @ m)  # eq. 0.34
+    except np.linalg.LinAlgError as exc:  # the eigenvalues do not converge
+        raise DatcomError("no ellipse fits these points (no eigenvector)") from exc
     vecs = np.real(vecs)
     cond = 4 * vecs[0] * vecs[2] - vecs[1] ** 2
     if not np.any(cond > 0):
@@ -213,6 +216,6 @@ def radius_sensitivity(fit, per_surface=(3, 4, 5, 6, 8), x_max=(None,)) -> list[
             kwargs = {"per_surface": n} if xm is None else {"per_surface": n, "x_max": xm}
             try:
                 rows.append((n, xm, fit(**kwargs).radius))
-            except (DatcomError, np.linalg.LinAlgError):
+            except DatcomError:  # no ellipse fits (fit_ellipse says so, a singular system too)
                 rows.append((n, xm, float("nan")))
     return rows
