@@ -22,7 +22,7 @@ def test_sections_prints_both_method_sets(capsys):
 
 def test_sections_rejects_an_unknown_designation(capsys):
     assert main(["sections", "NACA-7-123"]) == 1
-    assert "not a NACA" in capsys.readouterr().out
+    assert "not a NACA" in capsys.readouterr().err
 
 
 @pytest.mark.shared
