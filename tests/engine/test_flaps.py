@@ -131,7 +131,8 @@ def test_types_without_a_method_get_a_marked_note_not_numbers():
     for case in results.cases:
         flap_type = int(deck.cases[case.index - 1].get("SYMFLP", "FTYPE"))
         highlift = [p for p in case.pages if p.kind == "highlift"]
-        notes = [m for p in case.pages if p.kind == "note" for m in p.marks if "SYMMETRIC FLAP" in note_line(m)]
+        notes = [note_line(m) for p in case.pages if p.kind == "note" for m in p.marks
+                 if "SYMMETRIC FLAP" in note_line(m)]
         if flap_type in (1, 2, 3, 5):
             assert len(highlift) == 2 and not notes
         else:
