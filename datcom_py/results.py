@@ -16,6 +16,11 @@ Shape::
           blocks: [Block] tables: column names + rows of Cells (first column is
                           the row key, e.g. ALPHA)
           scalars         {name: Cell} single values printed on the page
+          notes           lines printed as they stand (the Fortran's texts)
+          marks: [Note]   datcom-py's "not computed / not printed" marks
+        errors            declared no-method messages (or the input refusal)
+        input_error       why the case was refused for its input, or ""
+        internal_error    an InternalError (a bug), or None
 
 A ``Cell`` keeps the value, a flag for what DATCOM printed instead of a
 number (blank, ``NDM``, ``NA``, ``******``, NaN) and, when read from a
