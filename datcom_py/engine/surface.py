@@ -409,7 +409,8 @@ def surface_static_page(result, flight, case, common, static_block) -> Page:
     block = static_block(columns, flight.alpha_deg, flight.alpha_given, case.deriv)
     notes = []
     if "CD0_LINE" in result.scalars:  # HEADR's line under a supersonic two-panel wing (FORMAT 1PE10.3)
-        notes.append(f"0**  CD0={result.scalars['CD0_LINE']:10.3E}")
+        cd0 = float(result.scalars["CD0_LINE"])  # starred as an overflow when not finite
+        notes.append(f"0**  CD0={cd0:10.3E}" if math.isfinite(cd0) else "0**  CD0=" + "*" * 10)
     return Page(kind="static", blocks=[block], notes=notes, marks=not_computed_note(result.missing),
                 **common)
 
