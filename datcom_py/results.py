@@ -133,3 +133,37 @@ class Results:
     cases: list[CaseResult] = field(default_factory=list)
     source: str = ""
     warnings: list[str] = field(default_factory=list)
+
+    # --- exports: thin methods over datcom_py.export ----------------------------------
+    # The code lives in datcom_py.export, which imports this module: results stays at the
+    # model level (it imports only model, errors and units), and pandas and xarray, which
+    # are optional and heavy, are imported only when a frame or dataset is asked for, so
+    # start-up stays light. Hence the import by name at call time.
+
+    def to_json(self, indent: int | None = 1) -> str:
+        """Every page as JSON, numbers or null with the flag beside each value
+        (schema version and layout: ``datcom_py.export``)."""
+        return _export().to_json(self, indent=indent)
+
+    @classmethod
+    def from_json(cls, text: str) -> "Results":
+        """The results a ``to_json`` text holds, cell for cell."""
+        return _export().from_json(text)
+
+    def to_dataframe(self, wide: bool = False, kinds: tuple[str, ...] | None = None):
+        """A ``pandas.DataFrame``: long (one row per cell, keyed by case, page,
+        Mach, altitude and alpha or deflection) or wide (one row per table row,
+        one column per coefficient). Needs the ``[pandas]`` extra."""
+        export = _export()
+        return export.to_dataframe(self, kinds or export.RESULT_KINDS, wide=wide)
+
+    def to_xarray(self, kind: str = "static"):
+        """One page kind as an ``xarray.Dataset`` over case, (configuration),
+        Mach, (altitude) and alpha or deflection. Needs the ``[xarray]`` extra."""
+        return _export().to_xarray(self, kind)
+
+
+def _export():
+    import importlib
+
+    return importlib.import_module("datcom_py.export")

@@ -1,7 +1,9 @@
-"""comparisons.export and the convert / parity commands, on USAF example
-problem 5 as the Fortran printed it (``oracle/lkampoli__ex5/datcom.out``:
-case 1, Mach 0.60, WING-BODY static table, alpha 4.0: CL 0.251, CM -0.0106;
-alpha 0.0: CYB blank, XCP ******; dynamic table alpha -2.00: CLAD NDM)."""
+"""comparisons.export (the exports of datcom_py.export under their former
+home) and the convert / parity commands, on USAF example problem 5 as the
+Fortran printed it (``oracle/lkampoli__ex5/datcom.out``, copied in
+``fixtures/usaf/ex5``: case 1, Mach 0.60, WING-BODY static table, alpha 4.0:
+CL 0.251, CM -0.0106; alpha 0.0: CYB blank, XCP ******; dynamic table alpha
+-2.00: CLAD NDM)."""
 
 from __future__ import annotations
 
@@ -15,12 +17,12 @@ from comparisons.parity import compare
 from comparisons.export import COLUMNS, records, to_csv, to_json
 from datcom_py.cli import main
 from parsers.out import read_report
-from tests.support import ORACLE, require_shared
+from tests.support import usaf_example
 
 
 @pytest.fixture
 def ex5():
-    return require_shared(ORACLE / "lkampoli__ex5") / "datcom.out"
+    return usaf_example(5) / "datcom.out"
 
 
 def _find(rows, **where):
@@ -31,16 +33,16 @@ def test_long_records_carry_values_and_flags(ex5) -> None:
     rows = list(records(read_report(ex5)))
     assert set(rows[0]) == set(COLUMNS)
     static = dict(case=1, page="static", configuration="WING-BODY CONFIGURATION")
-    (cl,) = _find(rows, row="4.0", coefficient="CL", **static)
+    (cl,) = _find(rows, row_key="ALPHA", row=4.0, coefficient="CL", **static)
     assert cl["value"] == pytest.approx(0.251) and cl["flag"] == "VALUE"
     assert cl["mach"] == pytest.approx(0.6)
-    (cm,) = _find(rows, row="4.0", coefficient="CM", **static)
+    (cm,) = _find(rows, row=4.0, coefficient="CM", **static)
     assert cm["value"] == pytest.approx(-0.0106)
-    (cyb,) = _find(rows, row="0.0", coefficient="CYB", **static)
+    (cyb,) = _find(rows, row=0.0, coefficient="CYB", **static)
     assert cyb["flag"] == "BLANK" and cyb["value"] is None
-    (xcp,) = _find(rows, row="0.0", coefficient="XCP", **static)
+    (xcp,) = _find(rows, row=0.0, coefficient="XCP", **static)
     assert xcp["flag"] == "OVERFLOW"
-    (clad,) = _find(rows, case=1, page="dynamic", row="-2.00", coefficient="CLAD")
+    (clad,) = _find(rows, case=1, page="dynamic", row=-2.0, coefficient="CLAD")
     assert clad["flag"] == "NDM"
     (reynolds,) = _find(rows, case=1, page="flight", coefficient="REYNOLDS")
     assert reynolds["text"] == "4.2600E+06" and reynolds["value"] == 4.26e6
@@ -57,8 +59,9 @@ def test_csv_and_json_agree_with_the_records(ex5) -> None:
     block = page["blocks"][0]
     row = next(r for r in block["rows"] if r[0] == 4.0)
     assert row[block["columns"].index("CL")] == pytest.approx(0.251)
-    row0 = next(r for r in block["rows"] if r[0] == 0.0)
-    assert row0[block["columns"].index("CYB")] == "BLANK"
+    at = next(i for i, r in enumerate(block["rows"]) if r[0] == 0.0)
+    cyb = block["columns"].index("CYB")
+    assert block["rows"][at][cyb] is None and block["flags"][at][cyb] == "BLANK"
 
 
 def test_dataframe_long_format(ex5) -> None:
@@ -74,7 +77,7 @@ def test_dataframe_long_format(ex5) -> None:
         return
     frame = to_dataframe(read_report(ex5))
     assert list(frame.columns) == list(COLUMNS)
-    hit = frame[(frame.case == 1) & (frame.page == "static") & (frame.row == "4.0")
+    hit = frame[(frame.case == 1) & (frame.page == "static") & (frame.row == 4.0)
                 & (frame.coefficient == "CL")
                 & (frame.configuration == "WING-BODY CONFIGURATION")]
     assert hit.value.tolist() == [pytest.approx(0.251)]
@@ -84,7 +87,9 @@ def test_cli_convert_writes_csv(ex5, tmp_path) -> None:
     out = tmp_path / "ex5.csv"
     assert main(["convert", str(ex5), "--to", "csv", "-o", str(out)]) == 0
     rows = list(csv.DictReader(out.open()))
-    assert _find(rows, case=1, page="static", row="4.0", coefficient="CL")[0]["text"] == "0.251"
+    (cl,) = _find(rows, case=1, page="static", row="4.0", coefficient="CL",
+                  configuration="WING-BODY CONFIGURATION")
+    assert (cl["text"], cl["value"], cl["precision"]) == ("0.251", "0.251", "printed")
 
 
 def test_cli_parity_last_line(ex5, capsys) -> None:
@@ -102,7 +107,7 @@ def test_cli_parity_missing_file(tmp_path, capsys) -> None:
 def test_cli_parity_json_and_threshold(capsys) -> None:
     """USAF example 7: the shipped build differs from the oracle build on
     13 of 361 values (D(CM) of the tail flap, trim DELTAT, D(CDI)...)."""
-    folder = require_shared(ORACLE / "lkampoli__ex7")
+    folder = usaf_example(7)
     ref, ours = str(folder / "datcom.out"), str(folder / "shipped.out")
     assert main(["parity", ref, ours, "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
