@@ -1,6 +1,7 @@
 """Paths to the shared reference material and helpers for tests.
 
-Import as ``from tests.support import ORACLE, oracle_cases, require_shared``.
+Import as ``from tests.support import ORACLE, oracle_cases, require_shared``;
+``usaf_example(n)`` finds USAF example problem n with or without ``../shared``.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ ORACLE = SHARED / "oracle"
 ORACLE_GEN = SHARED / "oracle-gen"
 ORACLE_DUMP = SHARED / "oracle-dump"
 FIXTURES = REPO / "fixtures"
+USAF = FIXTURES / "usaf"  # the eleven USAF example problems, copied from ORACLE (public domain)
 
 
 def require_shared(path: Path = SHARED) -> Path:
@@ -30,3 +32,14 @@ def oracle_cases(root: Path = ORACLE) -> list[Path]:
     if not root.exists():
         return []
     return sorted(p for p in root.iterdir() if (p / "input.dcm").exists())
+
+
+def usaf_example(number: int) -> Path:
+    """USAF example problem ``number`` (1..11): its ``oracle/lkampoli__exN``
+    folder of the reference corpus when present, else the copy in
+    ``fixtures/usaf/exN`` (same deck and reports), so the tests on the
+    example problems run on a fresh clone too."""
+    if not 1 <= number <= 11:
+        raise ValueError(f"USAF example problems are numbered 1..11, not {number}")
+    folder = ORACLE / f"lkampoli__ex{number}"
+    return folder if folder.exists() else USAF / f"ex{number}"
