@@ -23,3 +23,16 @@ def oracle() -> Path:
 @pytest.fixture
 def oracle_gen() -> Path:
     return require_shared(ORACLE_GEN)
+
+
+def pytest_collection_modifyitems(config, items) -> None:
+    """A test parametrized over the decks of an absent corpus skips saying
+    so, in one line, instead of pytest's bare "got empty parameter set"."""
+    if SHARED.exists():
+        return
+    reason = f"reference corpus not found at {SHARED} (set DATCOM_SHARED): no deck to run on"
+    for item in items:
+        for mark in item.iter_markers("skip"):
+            if str(mark.kwargs.get("reason", "")).startswith("got empty parameter set"):
+                item.add_marker(pytest.mark.skip(reason=reason), append=False)
+                break

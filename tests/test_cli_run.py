@@ -12,7 +12,7 @@ import pytest
 
 from datcom_py.cli import main
 from datcom_py.cli import run as run_module
-from tests.support import ORACLE, ORACLE_GEN, require_shared
+from tests.support import ORACLE_GEN, require_shared, usaf_example
 
 
 @pytest.fixture
@@ -105,7 +105,7 @@ def test_a_bad_case_does_not_stop_the_others(tmp_path, capsys):
 
 def test_datcom_example_1_runs_every_case(tmp_path):
     deck = tmp_path / "ex1.dcm"
-    shutil.copyfile(require_shared(ORACLE / "lkampoli__ex1") / "input.dcm", deck)
+    shutil.copyfile(usaf_example(1) / "input.dcm", deck)
     assert main([str(deck)]) == 0
     report = deck.with_name("datcom.out").read_text()
     assert report.count("CHARACTERISTICS AT ANGLE OF ATTACK") == 6

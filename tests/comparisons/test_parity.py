@@ -17,7 +17,7 @@ from comparisons.parity import compare, unit_of, values_match
 from datcom_py.results import Cell, Flag
 from parsers.out import read_report
 from tests.parsers.test_out_reader import _id, report_files
-from tests.support import ORACLE, require_shared
+from tests.support import require_shared, usaf_example
 
 
 @pytest.mark.parametrize("text, unit", [
@@ -74,31 +74,27 @@ SHIPPED_FLOORS = {
 }
 
 
-@pytest.mark.shared
 @pytest.mark.parametrize("example", sorted(SHIPPED_FLOORS))
 def test_usaf_example_shipped_build_parity_floor(example: int) -> None:
-    folder = require_shared(ORACLE / f"lkampoli__ex{example}")
+    folder = usaf_example(example)
     report = compare(read_report(folder / "datcom.out"), read_report(folder / "shipped.out"))
     total, floor = SHIPPED_FLOORS[example]
     assert report.total == total
     assert 100.0 * report.fraction >= floor
 
 
-@pytest.mark.shared
 def test_usaf_examples_shipped_build_parity_overall() -> None:
-    require_shared(ORACLE)
     matched = total = 0
     for example in SHIPPED_FLOORS:
-        folder = ORACLE / f"lkampoli__ex{example}"
+        folder = usaf_example(example)
         report = compare(read_report(folder / "datcom.out"), read_report(folder / "shipped.out"))
         matched, total = matched + report.matched, total + report.total
     assert 100.0 * matched / total >= 99.5
 
 
-@pytest.mark.shared
 def test_a_changed_value_is_a_mismatch_and_a_dropped_row_is_missing() -> None:
     """USAF example 1, case 1, alpha 4: CM printed 0.0137 (unit 1e-4)."""
-    text = (require_shared(ORACLE / "lkampoli__ex1") / "datcom.out").read_text()
+    text = (usaf_example(1) / "datcom.out").read_text()
     row = "    4.0    0.022    0.014    0.0137   0.015    0.021    0.898"
     assert row in text
     ref = read_report(text)

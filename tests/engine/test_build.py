@@ -17,7 +17,7 @@ from datcom_py.report.page import configuration_line
 from datcom_py.results import CaseResult, Page, Results
 from parsers.dcm import read_deck
 from parsers.out import read_report
-from tests.support import ORACLE, ORACLE_GEN, oracle_cases, require_shared
+from tests.support import ORACLE, ORACLE_GEN, oracle_cases, require_shared, usaf_example
 
 
 def _case(namelists, build_card=False):
@@ -82,7 +82,7 @@ def test_printed_configurations_are_the_static_pages_of_every_oracle_report():
 
 
 def _ex3_case_1():
-    folder = require_shared(ORACLE / "lkampoli__ex3")
+    folder = usaf_example(3)
     deck = read_deck(folder / "input.dcm")
     return folder, deck, deck.cases[0]
 

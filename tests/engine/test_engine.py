@@ -15,7 +15,7 @@ from datcom_py.model import Case, Deck
 from datcom_py.results import Cell, Flag
 from parsers.dcm import read_deck
 from tests.report.oracle_pages import oracle_deck_and_results
-from tests.support import ORACLE, ORACLE_GEN, require_shared
+from tests.support import ORACLE, ORACLE_GEN, require_shared, usaf_example
 
 
 def test_unknown_method_set_lists_the_valid_ones():
@@ -50,11 +50,11 @@ def test_lifting_surfaces_counts_wing_and_horizontal_tail(namelists, expected):
 
 def test_a_configuration_without_methods_raises_for_that_case_only():
     # a wing-body-canard deck (Example Problem 4 case 1): no engine path for the canard yet
-    folder = require_shared(ORACLE / "lkampoli__ex4")
+    folder = usaf_example(4)
     deck = read_deck(folder.joinpath("input.dcm").read_text(), file="ex4.dcm")
     with pytest.raises(UnsupportedConfiguration):
         run_case(deck.cases[0])
-    body = read_deck(ORACLE.joinpath("lkampoli__ex1", "input.dcm").read_text(), file="ex1.dcm")
+    body = read_deck(usaf_example(1).joinpath("input.dcm").read_text(), file="ex1.dcm")
     mixed = Deck(cases=(deck.cases[0], body.cases[0]), cards=deck.cards)
     results = run_deck(mixed)
     assert results.cases[0].errors and not results.cases[0].pages
@@ -63,7 +63,7 @@ def test_a_configuration_without_methods_raises_for_that_case_only():
 
 def test_datcom_example_1_case_3_xcp_switches_to_cma_over_cla():
     # Fortran INTERM: CM, CN are NDM at M=0.9, so XCP = CMA/CLA = 0.995
-    folder = require_shared(ORACLE / "lkampoli__ex1")
+    folder = usaf_example(1)
     _, results = oracle_deck_and_results(folder)
     block = results.cases[2].pages[0].block("static")
     col = {name: block.column(name) for name in ("CM", "CN", "CMA", "CLA", "XCP")}

@@ -14,7 +14,7 @@ from datcom_py.engine import run_deck
 from datcom_py.report import format_report
 from datcom_py.results import Cell
 from parsers.dcm import read_deck
-from tests.support import ORACLE, ORACLE_GEN, require_shared
+from tests.support import ORACLE, ORACLE_GEN, require_shared, usaf_example
 
 TOKEN = re.compile(r"\S+")
 TITLE = "AUTOMATED STABILITY AND CONTROL METHODS"
@@ -120,7 +120,7 @@ def _run(folder):
 def test_datcom_example_1_body_pages_line_up_with_the_fortran():
     # all four cases: axisymmetric and cambered subsonic, transonic (with
     # its auxiliary page), supersonic and hypersonic
-    folder = require_shared(ORACLE / "lkampoli__ex1")
+    folder = usaf_example(1)
     _, ours = _run(folder)
     ref_pages = result_pages(folder.joinpath("datcom.out").read_text().split("\n"))
     our_pages = result_pages(ours)

@@ -20,7 +20,7 @@ from datcom_py.report import format_report
 from parsers.dcm import read_deck
 from parsers.out import read_report
 from tests.engine.static_parity import static_column_parity
-from tests.support import FIXTURES
+from tests.support import FIXTURES, usaf_example
 
 DECKS = FIXTURES / "dcm" / "supersonic"
 
@@ -45,14 +45,12 @@ def test_supersonic_wing_alone_pages_match_the_fortran(name, pages):
     assert all(not case.errors for case in results.cases)
 
 
-@pytest.mark.shared
 def test_datcom_example_2_cranked_and_double_delta_wings_at_mach_2_5():
     # lkampoli__ex2 cases 2 (cranked) and 3 (double delta) at M 0.6 and 2.5,
     # 0 and 90000 ft: DATCOM gives CD0, CM, CLA and CMA on the first angle
     # only at M 2.5 (CL, CN, sideslip NDM) and prints "**  CD0=" under it
-    from tests.support import ORACLE, require_shared
 
-    folder = require_shared(ORACLE / "lkampoli__ex2")
+    folder = usaf_example(2)
     deck = read_deck(folder.joinpath("input.dcm").read_text(), file="input.dcm")
     results = run_deck(deck)
     ours = format_report(deck, results)

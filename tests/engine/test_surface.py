@@ -24,7 +24,7 @@ from parsers.dcm import read_deck
 from parsers.out import read_report
 from tests.engine.test_engine_golden import assert_lines_up, result_pages
 from tests.engine.static_parity import static_column_parity
-from tests.support import ORACLE, ORACLE_GEN, oracle_cases, require_shared
+from tests.support import ORACLE_GEN, oracle_cases, require_shared, usaf_example
 
 LATERAL: tuple[str, ...] = ()  # columns the wing methods lack (none since their lateral methods)
 
@@ -110,12 +110,11 @@ def _surface_pages(case):
     return surface_alone_pages(case, flight_conditions(case), "WING ALONE", helpers)
 
 
-@pytest.mark.shared
 def test_datcom_example_2_case_1_section_characteristics_given_in_wgschr():
     # no section page (the section module does not run); M 0.6 computed,
     # every column of the page; M 0.9 (transonic) has no surface method yet,
     # M 1.4 and 2.5 run the supersonic wing methods (tests/methods/test_wing_supersonic.py)
-    folder = require_shared(ORACLE / "lkampoli__ex2")
+    folder = usaf_example(2)
     deck = read_deck(folder.joinpath("input.dcm").read_text(), file="input.dcm")
     pages, errors = _surface_pages(deck.cases[0])
     assert [p.kind for p in pages] == ["static", "error", "static", "static"]

@@ -20,7 +20,7 @@ from datcom_py.report import format_report
 from datcom_py.results import Flag, Results
 from parsers.dcm import read_deck
 from parsers.out import read_report
-from tests.support import ORACLE_GEN, require_shared
+from tests.support import ORACLE_GEN, require_shared, usaf_example
 
 SUBSONIC = {  # deck -> (Mach numbers the Fortran takes subsonic, the others)
     "gen_wingbody_001": ((0.22, 0.49), (0.64,)),
@@ -156,9 +156,9 @@ def test_given_section_characteristics_inside_the_drag_regression_gate_use_unuse
     reads WGIN(93), WGIN(94) as its UNUSED 1e-30 (``surface.given_camber``):
     every value of its WING-BODY page at M 0.6 matches."""
     from datcom_py.results import CaseResult
-    from tests.support import ORACLE
+    from tests.support import usaf_example
 
-    folder = require_shared(ORACLE / "lkampoli__ex5")
+    folder = usaf_example(5)
     deck = read_deck(folder.joinpath("input.dcm").read_text(), file="ex5.dcm")
     ours = read_report(format_report(deck, Results(cases=[run_case(deck.cases[0])])))
     ref = read_report(folder / "datcom.out")

@@ -18,7 +18,7 @@ import pytest
 from datcom_py.engine.wing_body_tail import downwash_method
 from datcom_py.errors import UnsupportedConfiguration
 from tests.engine.wbt_parity import configuration_parity
-from tests.support import ORACLE, ORACLE_GEN, require_shared
+from tests.support import ORACLE, ORACLE_GEN, require_shared, usaf_example
 
 WBVH = "WING-BODY-VERTICAL TAIL-HORIZONTAL TAIL"
 
@@ -95,7 +95,7 @@ def test_example_problem_4_canard_is_refused():
     from datcom_py.engine import run_case
     from parsers.dcm import read_deck
 
-    deck = read_deck(require_shared(ORACLE / "lkampoli__ex4") / "input.dcm")
+    deck = read_deck(usaf_example(4) / "input.dcm")
     with pytest.raises(UnsupportedConfiguration, match="downwash method 3"):
         run_case(deck.cases[0])
 

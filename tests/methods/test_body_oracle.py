@@ -19,7 +19,7 @@ from tests.methods.test_body_pages import (
     read_body_pages,
 )
 from parsers.dcm import read_deck
-from tests.support import ORACLE, ORACLE_GEN, require_shared
+from tests.support import ORACLE, ORACLE_GEN, require_shared, usaf_example
 
 TARGET = 0.99  # share of the page's values within tolerance
 
@@ -113,15 +113,15 @@ def test_generated_body_decks_transonic(name, machs):
 
 
 def test_datcom_example_1_case_3_transonic_page():
-    _check(ORACLE / "lkampoli__ex1", [("ASYMMETRIC (CAMBERED) BODY SOLUTION, EXAMPLE PROBLEM 1, CASE 3", 0.9)])
+    _check(usaf_example(1), [("ASYMMETRIC (CAMBERED) BODY SOLUTION, EXAMPLE PROBLEM 1, CASE 3", 0.9)])
 
 
 def test_datcom_example_1_case_1_axisymmetric_body():
-    _check(ORACLE / "lkampoli__ex1", [("APPROXIMATE AXISYMMETRIC", 0.6)])
+    _check(usaf_example(1), [("APPROXIMATE AXISYMMETRIC", 0.6)])
 
 
 def test_datcom_example_3_body_alone_page_subsonic():
-    _check(ORACLE / "lkampoli__ex3", [0.6])
+    _check(usaf_example(3), [0.6])
 
 
 def test_datcom_example_1_case_1_intermediate_quantities():
@@ -129,7 +129,7 @@ def test_datcom_example_1_case_1_intermediate_quantities():
     k2-k1 BD(9), eta BD(76), friction/base/zero-lift drag BD(59..61),
     Cf BD(92), wetted area BD(93), x0 BD(7); printed to 6 digits, so one
     unit in the 6th digit (the Fortran runs in single precision)."""
-    folder = require_shared(ORACLE / "lkampoli__ex1")
+    folder = usaf_example(1)
     case = read_deck(folder / "input.dcm").cases[0]
     body = BodyGeometry.from_namelist(case.namelists["BODY"])
     r = body_alone(body, mach=0.6, reynolds_per_ft=4.28e6, alpha_deg=[0.0, 4.0],
@@ -149,12 +149,12 @@ def test_datcom_example_1_case_1_intermediate_quantities():
 
 
 def test_datcom_example_1_case_2_cambered_body():
-    _check(ORACLE / "lkampoli__ex1", [("ASYMMETRIC (CAMBERED) BODY SOLUTION, EXAMPLE PROBLEM 1, CASE 2", 0.6)])
+    _check(usaf_example(1), [("ASYMMETRIC (CAMBERED) BODY SOLUTION, EXAMPLE PROBLEM 1, CASE 2", 0.6)])
 
 
 @pytest.mark.parametrize("mach", [1.4, 2.5])
 def test_datcom_example_1_case_3_supersonic_pages(mach):
-    _check(ORACLE / "lkampoli__ex1", [("ASYMMETRIC (CAMBERED) BODY SOLUTION, EXAMPLE PROBLEM 1, CASE 3", mach)])
+    _check(usaf_example(1), [("ASYMMETRIC (CAMBERED) BODY SOLUTION, EXAMPLE PROBLEM 1, CASE 3", mach)])
 
 
 def test_datcom_example_1_case_4_hypersonic_page():
@@ -163,7 +163,7 @@ def test_datcom_example_1_case_4_hypersonic_page():
     -0.0000) whose ratio is the moment arm of the one station x = 2.59
     whose slope angle is a negative residue, (4.14 - 2.59)/2.48 = 0.625
     (see body_hypersonic's ERRATA)."""
-    folder = ORACLE / "lkampoli__ex1"
+    folder = usaf_example(1)
     (page, result), = [(p, r) for p, r in _page_results(folder) if p.caseid.startswith("HYPERSONIC")]
     matched, total, misses = compare_page(page, result)
     assert (matched, misses) == (total, [])
@@ -217,7 +217,7 @@ def test_datcom_dim_m_part_page_basic_body_properties_katiakms():
 
 def test_datcom_example_3_body_alone_page_supersonic_boattail():
     """Conical boattail at Mach 1.5: base pressure from Fig. 4.2.3.1-55."""
-    _check(ORACLE / "lkampoli__ex3", [1.5])
+    _check(usaf_example(3), [1.5])
 
 
 def test_three_variable_chart_reads_a_node_exactly():
@@ -230,7 +230,7 @@ def test_datcom_example_3_body_alone_page_transonic_with_wing_and_tail():
     """Mach 0.8 with a wing and a horizontal tail: slopes interpolated
     between M 0.6 and 1.4 (twice, as TRSONI then TRSONJ do), CD0 from the
     transonic drag build-up (Figs. 4.2.3.1-24/26)."""
-    _check(ORACLE / "lkampoli__ex3", [0.8])
+    _check(usaf_example(3), [0.8])
 
 
 def _corpus_folders():
@@ -263,7 +263,7 @@ def test_every_body_alone_page_of_the_corpus():
 
 
 @pytest.mark.parametrize("folder, caseid, mach", [
-    (ORACLE / "lkampoli__ex1", "ASYMMETRIC (CAMBERED) BODY SOLUTION, EXAMPLE PROBLEM 1, CASE 3", 0.9),
+    (usaf_example(1), "ASYMMETRIC (CAMBERED) BODY SOLUTION, EXAMPLE PROBLEM 1, CASE 3", 0.9),
     (ORACLE_GEN / "gen_body_002", "BODY 002 OGIVE NOSE, NO BOATTAIL, NX=9", 0.64),
 ])
 def test_transonic_part_page_basic_body_properties(folder, caseid, mach):

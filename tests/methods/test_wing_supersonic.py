@@ -24,7 +24,7 @@ from datcom_py.methods.classical.wing_supersonic_lift import detachment_deflecti
 from datcom_py.methods.classical.wing_tables import MethodNotImplemented
 from parsers.dcm import read_deck
 from tests.methods.wing_pages import matches, wing_alone_pages
-from tests.support import ORACLE, require_shared
+from tests.support import usaf_example
 
 COMPUTED = ("CD", "CL", "CM", "CN", "CA", "CLA", "CMA", "CLB")
 
@@ -37,7 +37,7 @@ def _number(case, namelist, name, default=None):
 
 
 def _example_2():
-    folder = require_shared(ORACLE / "lkampoli__ex2")
+    folder = usaf_example(2)
     deck = read_deck(folder.joinpath("input.dcm").read_text(), file="input.dcm")
     return deck.cases[0], folder.joinpath("datcom.out").read_text()
 

@@ -8,11 +8,11 @@ here.
 from __future__ import annotations
 
 from datcom_py.cli import main
-from tests.support import ORACLE, require_shared
+from tests.support import usaf_example
 
 
 def test_check_prints_each_error_compiler_style_and_exits_1(capsys):
-    deck = require_shared(ORACLE) / "lkampoli__ex4" / "input.dcm"
+    deck = usaf_example(4) / "input.dcm"
     assert main(["check", str(deck), "--dialect", "usaf"]) == 1
     out = capsys.readouterr().out
     assert f"{deck}:17:26: error [F]:" in out
@@ -21,7 +21,7 @@ def test_check_prints_each_error_compiler_style_and_exits_1(capsys):
 
 
 def test_check_of_a_clean_deck_exits_0_and_names_the_dialect(capsys):
-    deck = require_shared(ORACLE) / "lkampoli__ex1" / "input.dcm"
+    deck = usaf_example(1) / "input.dcm"
     assert main(["check", str(deck)]) == 0
     assert "dialect usaf; 4 case(s); 0 error(s), 0 warning(s)" in capsys.readouterr().out
 

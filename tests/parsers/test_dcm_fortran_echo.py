@@ -139,15 +139,15 @@ def case_dimensions(report: Path) -> list[tuple[str, float] | None]:
 
 def test_verdict_of_example_4_is_one_syntax_error_on_card_17():
     """lkampoli ex4: the CONERR page flags "1.84 , 0.0," (card 17) 1*F."""
-    from tests.support import ORACLE, require_shared
-    report = require_shared(ORACLE) / "lkampoli__ex4" / "datcom.out"
+    from tests.support import usaf_example
+    report = usaf_example(4) / "datcom.out"
     assert fortran_verdict(report) == {17: {"F"}}
     assert cases_not_run(report) == [False, False]
 
 
 def test_case_listing_of_example_1_has_four_cases_ending_in_next_case():
-    from tests.support import ORACLE, require_shared
-    report = require_shared(ORACLE) / "lkampoli__ex1" / "datcom.out"
+    from tests.support import usaf_example
+    report = usaf_example(1) / "datcom.out"
     listed = case_card_lists(report)
     assert len(listed) == 4 and all(cards[-1] == "NEXT CASE" for cards in listed[:3])
     assert case_dimensions(report) == [("FT", 1.0)] * 4

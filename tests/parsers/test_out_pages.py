@@ -10,7 +10,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from datcom_py.errors import ReportError
 from datcom_py.results import Flag
 from parsers.out import read_report
-from tests.support import ORACLE, require_shared
+from tests.support import ORACLE, require_shared, usaf_example
 
 
 def _pages(results, kind):
@@ -23,7 +23,7 @@ def _row(block, key: str):
 
 @pytest.fixture(scope="module")
 def ex5():
-    return read_report(require_shared(ORACLE / "lkampoli__ex5") / "datcom.out")
+    return read_report(usaf_example(5) / "datcom.out")
 
 
 def test_ex5_cases_and_caseids(ex5) -> None:
@@ -89,7 +89,7 @@ def test_ex5_dump_listing(ex5) -> None:
 
 
 def test_ex7_trim_page() -> None:
-    report = read_report(require_shared(ORACLE / "lkampoli__ex7") / "datcom.out")
+    report = read_report(usaf_example(7) / "datcom.out")
     (trim,) = _pages(report, "trim")
     block = trim.blocks[0]
     assert block.columns[:5] == ("ALPHA", "CL", "CD", "CM", "DELTAT")
@@ -115,11 +115,11 @@ def test_arktools_section_and_downwash_pages() -> None:
 
 
 def test_ex10_labelled_rows_and_ex11_glued_fields() -> None:
-    ex10 = read_report(require_shared(ORACLE / "lkampoli__ex10") / "datcom.out")
+    ex10 = read_report(usaf_example(10) / "datcom.out")
     (jet,) = _pages(ex10, "control")  # datcom.out lines 111-112
     assert jet.scalars["TIME (SEC)[5]"].value == 5.0
     assert jet.scalars["CONTROL FORCE (LB)[2]"].text == "0.200E+04"
-    ex11 = read_report(require_shared(ORACLE / "lkampoli__ex11") / "datcom.out")
+    ex11 = read_report(usaf_example(11) / "datcom.out")
     pages = _pages(ex11, "control")
     assert len(pages) >= 3
     moment = pages[1].blocks[0]  # 0.00E+00 0.00E+00-2.40E-02 1.84E-01 ...
@@ -151,7 +151,7 @@ _EX5_LINES: list[str] = []
 
 def _ex5_lines() -> list[str]:
     if not _EX5_LINES:
-        path = ORACLE / "lkampoli__ex5" / "datcom.out"
+        path = usaf_example(5) / "datcom.out"
         _EX5_LINES.extend(path.read_text().splitlines() if path.exists() else ["1 END OF JOB."])
     return _EX5_LINES
 
@@ -184,7 +184,7 @@ def test_ex4_conerr_flags_one_syntax_error() -> None:
     the Fortran prints ``** ERROR **  0*A  0*B  0*C  0*D  0*E  1*F`` after it."""
     from parsers.out import conerr_errors
 
-    report = read_report(require_shared(ORACLE / "lkampoli__ex4") / "datcom.out")
+    report = read_report(usaf_example(4) / "datcom.out")
     (conerr,) = _pages(report, "conerr")
     (flagged,) = conerr_errors(conerr)
     assert flagged.card.strip() == "7.21,  4.72,  1.84 , 0.0,"

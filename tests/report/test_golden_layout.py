@@ -8,9 +8,9 @@ import pytest
 
 from datcom_py.report import format_report
 from tests.report.oracle_pages import oracle_deck_and_results, without_dump
-from tests.support import ORACLE, ORACLE_GEN, require_shared
+from tests.support import ORACLE_GEN, require_shared, usaf_example
 
-BODY_CASES = [ORACLE / "lkampoli__ex1"] + [ORACLE_GEN / f"gen_body_00{n}" for n in (1, 2, 3, 4, 5, 7)]
+BODY_CASES = [usaf_example(1)] + [ORACLE_GEN / f"gen_body_00{n}" for n in (1, 2, 3, 4, 5, 7)]
 
 
 def _first_difference(ours: list[str], ref: list[str]) -> str:
@@ -30,7 +30,7 @@ def test_report_layout_matches_the_fortran_line_for_line(folder):
 
 
 def test_datcom_example_1_case_3_prints_ndm_blanks_and_the_auxiliary_page():
-    folder = require_shared(ORACLE / "lkampoli__ex1")
+    folder = usaf_example(1)
     deck, results = oracle_deck_and_results(folder)
     pages = results.cases[2].pages
     assert [p.kind for p in pages] == ["static", "auxiliary", "static", "static"]

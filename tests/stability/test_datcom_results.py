@@ -14,7 +14,7 @@ from datcom_py.cli import main
 from datcom_py.results import Block, CaseResult, Cell, Flag, Page, Results
 from datcom_py.stability import analysis, datcom_results as dr
 from datcom_py.stability import weight_functions as wfm
-from tests.support import FIXTURES, ORACLE, require_shared
+from tests.support import FIXTURES, ORACLE, require_shared, usaf_example
 
 NAVION = ORACLE / "pydatcom__Navion__nocomments"
 MASS = FIXTURES / "stability" / "navion_mass.toml"
@@ -121,7 +121,7 @@ def test_navion_report_modes_are_physical():
 def test_report_without_damp_names_every_dynamic_derivative():
     """lkampoli__ex2 (wing alone, no DAMP card): the static page is there,
     the nine dynamic derivatives are missing, each named with the DAMP card."""
-    results = read_report(ORACLE / "lkampoli__ex2" / "datcom.out")
+    results = read_report(usaf_example(2) / "datcom.out")
     mass = dataclasses.replace(dr.load_mass(MASS), case=1, mach=0.6)
     with pytest.raises(dr.MissingDerivatives) as err:
         dr.take_derivatives(results, mass)
