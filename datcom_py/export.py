@@ -329,8 +329,9 @@ def to_dataframe(results: Results, kinds: tuple[str, ...] = RESULT_KINDS, *, wid
 
 
 def _dimension_frames(pd, results: Results, kind: str) -> list:
-    """One frame per row key of ``kind``'s keyed tables, indexed by
-    case, configuration, Mach, altitude and the key dimension."""
+    """One frame per layout of ``kind``'s keyed tables (a static page's
+    coefficients and its downwash table are two), indexed by case,
+    configuration, Mach, altitude and the key dimension."""
     frames = {}
     for table in wide_tables(results, (kind,)):
         if table.row_key == "ROW" or _is_grid(table.columns):
@@ -341,10 +342,10 @@ def _dimension_frames(pd, results: Results, kind: str) -> list:
                 continue
             point = {"case": ids["case"], "configuration": ids["configuration"],
                      "mach": ids["mach"], "altitude": ids["altitude"], dim: where}
-            frames.setdefault(dim, []).append(
+            frames.setdefault((dim, table.name), []).append(
                 dict(point, **{c: _value(cell) for c, cell in zip(table.columns, cells)}))
     out = []
-    for dim, rows in frames.items():
+    for (dim, _), rows in frames.items():
         frame = pd.DataFrame(rows)
         index = ["case", "configuration", "mach", "altitude", dim]
         if frame["altitude"].isna().all():  # no altitude printed: no altitude dimension

@@ -216,6 +216,21 @@ def test_xarray_of_a_build_deck_has_a_configuration_dimension() -> None:
     assert data["mach"].values.tolist() == [0.6, 0.8, 1.5]
 
 
+def test_xarray_of_engine_tail_pages_holds_the_downwash_beside_the_coefficients() -> None:
+    """Example 3 case 1 from our engine: its WING-BODY-HORIZONTAL TAIL static
+    page carries the downwash table (a page of its own in the report), at
+    Mach 0.6 and alpha 4.0 the Fortran prints EPSLON 2.413 (datcom.out line
+    313)."""
+    pytest.importorskip("xarray", reason="xarray (the [xarray] extra) is not installed")
+    from datcom_py.engine import run_deck
+    from parsers.dcm import read_deck
+
+    data = run_deck(read_deck(usaf_example(3) / "input.dcm")).to_xarray()
+    point = dict(case=1, configuration="WING-BODY-HORIZONTAL TAIL", mach=0.6, alpha=4.0)
+    assert "CL" in data and "EPSLON" in data
+    assert values_match(Cell.parse("2.413"), Cell.number(float(data["EPSLON"].sel(**point))))
+
+
 def test_importing_results_does_not_import_the_exports() -> None:
     import subprocess
     import sys
