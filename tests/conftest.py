@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.support import ORACLE, ORACLE_GEN, SHARED, require_shared
+from tests.support import ORACLE, ORACLE_DUMP, ORACLE_GEN, SHARED, require_shared
 
 
 @pytest.fixture
@@ -28,9 +28,11 @@ def oracle_gen() -> Path:
 def pytest_collection_modifyitems(config, items) -> None:
     """A test parametrized over the decks of an absent corpus skips saying
     so, in one line, instead of pytest's bare "got empty parameter set"."""
-    if SHARED.exists():
-        return
-    reason = f"reference corpus not found at {SHARED} (set DATCOM_SHARED): no deck to run on"
+    missing = [p for p in (ORACLE, ORACLE_GEN, ORACLE_DUMP) if not p.exists()]
+    if not missing:
+        return  # the corpus is there: an empty parameter set is the test's own
+    where = SHARED if not SHARED.exists() else ", ".join(str(p) for p in missing)
+    reason = f"reference corpus not found at {where} (set DATCOM_SHARED): no deck to run on"
     for item in items:
         for mark in item.iter_markers("skip"):
             if str(mark.kwargs.get("reason", "")).startswith("got empty parameter set"):

@@ -176,6 +176,9 @@ def test_wide_csv_one_table_per_page_kind_and_layout(report) -> None:
     assert (zero["CYB"], zero["XCP"]) == ("", "OVERFLOW")
     dynamic = list(csv.DictReader(io.StringIO(tables["dynamic"])))
     assert dynamic[0]["ALPHA"] == "-2.0" and dynamic[0]["CLAD"] == "NDM"
+    # D(CDI): alpha rows under a "DELTA = 0.0 0.1 ..." heading, -1.40E-06 at -2.0 and 0.0
+    cdi = list(csv.DictReader(io.StringIO(tables["highlift-2"])))
+    assert (cdi[0]["ALPHA"], cdi[0]["0.0"], cdi[-1]["ALPHA"]) == ("-2.0", "-1.4e-06", "24.0")
 
 
 def test_wide_csv_of_the_report_matches_its_printed_values(report) -> None:
