@@ -26,6 +26,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from enum import IntEnum
+import importlib
 import math
 
 
@@ -135,10 +136,10 @@ class Results:
     warnings: list[str] = field(default_factory=list)
 
     # --- exports: thin methods over datcom_py.export ----------------------------------
-    # The code lives in datcom_py.export, which imports this module: results stays at the
-    # model level (it imports only model, errors and units), and pandas and xarray, which
-    # are optional and heavy, are imported only when a frame or dataset is asked for, so
-    # start-up stays light. Hence the import by name at call time.
+    # The code lives in datcom_py.export, a level above this module (it imports results).
+    # results stays at the model level (it imports only model, errors and units), so it
+    # does not import export at load time: each method loads it by name when called. That
+    # also keeps pandas and xarray (optional extras, heavy) out of start-up.
 
     def to_json(self, indent: int | None = 1) -> str:
         """Every page as JSON, numbers or null with the flag beside each value
@@ -164,6 +165,4 @@ class Results:
 
 
 def _export():
-    import importlib
-
     return importlib.import_module("datcom_py.export")
