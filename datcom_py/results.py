@@ -26,7 +26,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from enum import IntEnum
-import importlib
 import math
 
 
@@ -165,4 +164,6 @@ class Results:
 
 
 def _export():
+    import importlib  # here, so that this block is the file's only change for the exports
+
     return importlib.import_module("datcom_py.export")
