@@ -37,6 +37,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "(one file per page kind and layout, alpha rows, coefficient "
                              "columns; needs -o)")
     parser.add_argument("-o", "--output", help="write here instead of standard output")
+    parser.epilog = ("exit status: 0 written; 2 usage; 3 not a report that can be read "
+                     "(missing, a folder, empty, binary, a .dcm deck) or the output cannot "
+                     "be written (nothing is then written)")
 
 
 def _refusal(path: Path) -> str | None:
