@@ -32,7 +32,10 @@ One record per cell of the result pages, keys ``COLUMNS``::
     case, caseid, configuration, page, mach, altitude, block, row_key, row,
     coefficient, value, flag, text, precision
 
-``value`` is a float or None (empty in CSV); ``flag`` one of VALUE, BLANK,
+``configuration`` is the configuration's name as the engine gives it
+(``configuration_key``: a report's ``WING-BODY CONFIGURATION`` is
+``WING-BODY``; the JSON keeps the printed line); ``value`` is a float or
+None (empty in CSV); ``flag`` one of VALUE, BLANK,
 NDM, NA, OVERFLOW, NAN (what DATCOM printed instead of a number); ``text``
 the printed token (empty for engine results). The flight condition and
 reference dimensions come once per case, Mach and altitude as
@@ -106,6 +109,7 @@ ROW_KEY = re.compile(r"ALPHA|DELTA|BETA|MACH|ALT")  # tables keyed by their firs
 RESULT_KINDS = ("static", "downwash", "dynamic", "auxiliary", "highlift", "trim",
                 "control", "section")
 DIMENSION_NAMES = {"ALPHA": "alpha", "DELTA": "deflection", "BETA": "beta"}
+_PRINTED_NAME = re.compile(r"^DATCOM\s+|\s+CONFIGURATION$")
 
 
 def precision(results: Results) -> str:
@@ -169,8 +173,15 @@ def _real4_key(value: float | None) -> float | None:
     return value
 
 
+def configuration_key(label: str) -> str:
+    """A page's configuration as the engine names it: a report's printed
+    ``DATCOM BODY ALONE CONFIGURATION`` is ``BODY ALONE``, ``WING-BODY
+    CONFIGURATION`` is ``WING-BODY``, so the key is the same from either source."""
+    return _PRINTED_NAME.sub("", label.strip())
+
+
 def _place(page: Page) -> dict:
-    return {"configuration": page.configuration, "page": page.kind,
+    return {"configuration": configuration_key(page.configuration), "page": page.kind,
             "mach": _real4_key(_value(page.condition.get("MACH"))),
             "altitude": _real4_key(_value(page.condition.get("ALTITUDE")))}
 

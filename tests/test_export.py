@@ -27,7 +27,7 @@ from datcom_py.results import Cell, Flag, Results
 from parsers.out import read_report
 from tests.support import usaf_example
 
-WING_BODY = "WING-BODY CONFIGURATION"
+WING_BODY = "WING-BODY"  # printed "WING-BODY CONFIGURATION"
 ALPHAS = [-2.0, 0.0, 2.0, 4.0, 8.0, 12.0, 16.0, 20.0, 24.0]
 
 
@@ -110,11 +110,11 @@ def test_from_json_refuses_other_documents_and_versions(report) -> None:
 def test_long_records_are_keyed_by_alpha_from_the_engine_too(report, engine) -> None:
     """The same keys from both sources, one record per alpha and column."""
     def keys(results):
-        return {(r["case"], r["mach"], r["row_key"], r["row"], r["coefficient"])
-                for r in export.records(results, ("static",))}
+        return {(r["case"], r["configuration"], r["mach"], r["row_key"], r["row"],
+                 r["coefficient"]) for r in export.records(results, ("static",))}
 
     ours, theirs = keys(engine), keys(report)
-    assert {k[3] for k in ours if k[:3] == (1, 0.6, "ALPHA")} == set(ALPHAS)
+    assert {k[4] for k in ours if k[:4] == (1, WING_BODY, 0.6, "ALPHA")} == set(ALPHAS)
     assert ours == theirs
     (cl,) = [r for r in export.records(engine, ("static",))
              if (r["case"], r["row"], r["coefficient"]) == (1, 4.0, "CL")]

@@ -32,7 +32,7 @@ def _find(rows, **where):
 def test_long_records_carry_values_and_flags(ex5) -> None:
     rows = list(records(read_report(ex5)))
     assert set(rows[0]) == set(COLUMNS)
-    static = dict(case=1, page="static", configuration="WING-BODY CONFIGURATION")
+    static = dict(case=1, page="static", configuration="WING-BODY")
     (cl,) = _find(rows, row_key="ALPHA", row=4.0, coefficient="CL", **static)
     assert cl["value"] == pytest.approx(0.251) and cl["flag"] == "VALUE"
     assert cl["mach"] == pytest.approx(0.6)
@@ -79,7 +79,7 @@ def test_dataframe_long_format(ex5) -> None:
     assert list(frame.columns) == list(COLUMNS)
     hit = frame[(frame.case == 1) & (frame.page == "static") & (frame.row == 4.0)
                 & (frame.coefficient == "CL")
-                & (frame.configuration == "WING-BODY CONFIGURATION")]
+                & (frame.configuration == "WING-BODY")]
     assert hit.value.tolist() == [pytest.approx(0.251)]
 
 
@@ -88,7 +88,7 @@ def test_cli_convert_writes_csv(ex5, tmp_path) -> None:
     assert main(["convert", str(ex5), "--to", "csv", "-o", str(out)]) == 0
     rows = list(csv.DictReader(out.open()))
     (cl,) = _find(rows, case=1, page="static", row="4.0", coefficient="CL",
-                  configuration="WING-BODY CONFIGURATION")
+                  configuration="WING-BODY")
     assert (cl["text"], cl["value"], cl["precision"]) == ("0.251", "0.251", "printed")
 
 
