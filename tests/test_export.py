@@ -18,6 +18,7 @@ import csv
 import io
 import json
 import math
+import textwrap
 
 import pytest
 
@@ -232,6 +233,26 @@ def test_xarray_of_engine_tail_pages_holds_the_downwash_beside_the_coefficients(
     point = dict(case=1, configuration="WING-BODY-HORIZONTAL TAIL", mach=0.6, alpha=4.0)
     assert "CL" in data and "EPSLON" in data
     assert values_match(Cell.parse("2.413"), Cell.number(float(data["EPSLON"].sel(**point))))
+
+
+def test_the_readme_example_lines_up_engine_and_report(capsys, monkeypatch) -> None:
+    """The README's "Results as data" example, run as written: nine static
+    rows of each of the two cases, CL within the parity rule of the printed."""
+    _pandas()
+    import re
+
+    from tests.support import REPO
+
+    readme = (REPO / "README.md").read_text()
+    monkeypatch.chdir(REPO)  # the example's paths are from the repository's root
+    (code,) = re.findall(r"```python\n(.*?)```", readme.split("## Results as data")[1], re.S)
+    names: dict = {}
+    exec(compile(textwrap.dedent(code), "README.md", "exec"), names)  # noqa: S102
+    static = names["static"]
+    assert len(static) == 18 and static.row.tolist()[:9] == ALPHAS
+    for ours, printed in zip(static.CL, static.CL_fortran):
+        assert values_match(Cell.number(printed, f"{printed:.3f}"), Cell.number(ours))
+    assert "CL_fortran" in capsys.readouterr().out
 
 
 def test_importing_results_does_not_import_the_exports() -> None:
