@@ -21,6 +21,8 @@ import math
 import textwrap
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from comparisons.parity import unit_of, values_match
 from datcom_py import export
@@ -97,6 +99,27 @@ def test_json_writes_a_non_finite_number_as_null_with_its_flag() -> None:
     rows = data["cases"][0]["pages"][0]["blocks"][0]
     assert rows["rows"] == [[0.0, None, None]]
     assert rows["flags"] == [["VALUE", "OVERFLOW", "NAN"]]
+
+
+_CELLS = st.one_of(
+    st.builds(Cell.number, st.floats(allow_nan=False, allow_infinity=False),
+              st.sampled_from(["", "0.251", "4.840E-02"])),
+    st.builds(Cell.marker, st.sampled_from([f for f in Flag if f is not Flag.VALUE]),
+              st.sampled_from(["", "NDM", "NA", "******"])))
+
+
+@settings(max_examples=80, deadline=None)
+@given(rows=st.lists(st.lists(_CELLS, min_size=1, max_size=5).map(tuple), max_size=6),
+       scalar=_CELLS, caseid=st.text(max_size=20))
+def test_json_round_trip_of_any_finite_cells(rows, scalar, caseid) -> None:
+    """Any finite float, any marker, ragged rows: the same cells come back."""
+    from datcom_py.results import Block, CaseResult, Page
+
+    page = Page("static", "WING-BODY", caseid, condition={"MACH": scalar},
+                blocks=[Block("static", ("ALPHA", "CL", "CM", "CD", "CN"), rows)],
+                scalars={"CLA": scalar}, notes=["a note"])
+    results = Results([CaseResult(1, caseid, [page], ["an error"])], "deck.dcm", ["w"])
+    assert Results.from_json(results.to_json()) == results
 
 
 def test_from_json_refuses_other_documents_and_versions(report) -> None:
