@@ -67,8 +67,12 @@ JSON (``to_json``, ``from_json``), schema version ``SCHEMA_VERSION``
      "precision": "printed" | "unrounded",
      "source": str, "warnings": [str],
      "cases": [{"index": int, "caseid": str, "errors": [str],
+                "input_error": str, "internal_error": null | {"type": str,
+                "message": str, "traceback": str},          (both optional)
                 "pages": [{"kind": str, "configuration": str, "caseid": str,
                            "title": str, "notes": [str],
+                           "marks": [{"what": str, "why": str, "section": str,
+                                      "verb": str}],          (optional)
                            "condition": {name: CELL}, "reference": {name: CELL},
                            "scalars": {name: CELL},
                            "blocks": [{"name": str, "columns": [str],
@@ -90,6 +94,7 @@ names inside the rows; it is not read.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import json
 import math
@@ -98,7 +103,7 @@ import struct
 from dataclasses import dataclass, field
 from typing import Iterator
 
-from datcom_py.results import Block, CaseResult, Cell, Flag, Page, Results
+from datcom_py.results import Block, CaseResult, Cell, Flag, InternalError, Note, Page, Results
 
 SCHEMA = "datcom-py.results"
 SCHEMA_VERSION = 2
@@ -414,6 +419,7 @@ def _block_json(block: Block) -> dict:
 def _page_json(page: Page) -> dict:
     return {"kind": page.kind, "configuration": page.configuration, "caseid": page.caseid,
             "title": page.title, "notes": list(page.notes),
+            "marks": [dataclasses.asdict(mark) for mark in page.marks],
             "condition": {k: _cell_json(c) for k, c in page.condition.items()},
             "reference": {k: _cell_json(c) for k, c in page.reference.items()},
             "scalars": {k: _cell_json(c) for k, c in page.scalars.items()},
@@ -423,6 +429,8 @@ def _page_json(page: Page) -> dict:
 def to_json(results: Results, indent: int | None = 1) -> str:
     """Every page (result, echo, CONERR, dump) as JSON (schema above)."""
     cases = [{"index": case.index, "caseid": case.caseid, "errors": list(case.errors),
+              "input_error": case.input_error,
+              "internal_error": case.internal_error and dataclasses.asdict(case.internal_error),
               "pages": [_page_json(p) for p in case.pages]} for case in results.cases]
     return json.dumps({"schema": SCHEMA, "schema_version": SCHEMA_VERSION,
                        "precision": precision(results), "source": results.source,
@@ -461,8 +469,11 @@ def from_json(text: str) -> Results:
         pages = [Page(kind=p["kind"], configuration=p["configuration"], caseid=p["caseid"],
                       title=p["title"], condition=_cells_from(p["condition"]),
                       reference=_cells_from(p["reference"]), scalars=_cells_from(p["scalars"]),
-                      blocks=[_block_from(b) for b in p["blocks"]], notes=list(p["notes"]))
+                      blocks=[_block_from(b) for b in p["blocks"]], notes=list(p["notes"]),
+                      marks=[Note(**m) for m in p.get("marks", ())])
                  for p in case["pages"]]
+        internal = case.get("internal_error")
         results.cases.append(CaseResult(case["index"], case["caseid"], pages,
-                                        list(case["errors"])))
+                                        list(case["errors"]), case.get("input_error", ""),
+                                        InternalError(**internal) if internal else None))
     return results
