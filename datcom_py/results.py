@@ -16,6 +16,11 @@ Shape::
           blocks: [Block] tables: column names + rows of Cells (first column is
                           the row key, e.g. ALPHA)
           scalars         {name: Cell} single values printed on the page
+          notes           lines printed as they stand (the Fortran's texts)
+          marks: [Note]   datcom-py's "not computed / not printed" marks
+        errors            declared no-method messages (or the input refusal)
+        input_error       why the case was refused for its input, or ""
+        internal_error    an InternalError (a bug), or None
 
 A ``Cell`` keeps the value, a flag for what DATCOM printed instead of a
 number (blank, ``NDM``, ``NA``, ``******``, NaN) and, when read from a
@@ -101,6 +106,30 @@ class Block:
         return [row[i] if i < len(row) else Cell.marker(Flag.BLANK) for row in self.rows]
 
 
+@dataclass(frozen=True)
+class Note:
+    """A mark of datcom-py's own on a page: ``what`` was not computed or not
+    printed (``verb``), ``why``, and the handbook ``section`` whose method
+    is missing, where one is known. The report writer prints it
+    (``report.notes``) after the page's footnotes; ``Page.notes`` holds
+    the lines printed as they stand (the Fortran's own texts)."""
+
+    what: str
+    why: str = ""
+    section: str = ""
+    verb: str = "NOT COMPUTED"
+
+
+@dataclass(frozen=True)
+class InternalError:
+    """An exception inside a case that is not a declared ``NoMethod`` nor
+    an input refusal: a bug. Its type, message and traceback text."""
+
+    type: str
+    message: str
+    traceback: str = ""
+
+
 @dataclass
 class Page:
     kind: str
@@ -112,6 +141,7 @@ class Page:
     blocks: list[Block] = field(default_factory=list)
     scalars: dict[str, Cell] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
+    marks: list[Note] = field(default_factory=list)
 
     def block(self, name: str) -> Block:
         for b in self.blocks:
@@ -126,6 +156,10 @@ class CaseResult:
     caseid: str = ""
     pages: list[Page] = field(default_factory=list)
     errors: list[str] = field(default_factory=list)
+    # why the case was refused for its input (DATCOM's input check, or the
+    # engine's CaseInputError); a bug in the case instead: internal_error
+    input_error: str = ""
+    internal_error: InternalError | None = None
 
 
 @dataclass
@@ -133,3 +167,37 @@ class Results:
     cases: list[CaseResult] = field(default_factory=list)
     source: str = ""
     warnings: list[str] = field(default_factory=list)
+
+    # --- exports: thin methods over datcom_py.export ----------------------------------
+    # The code lives in datcom_py.export, a level above this module (it imports results).
+    # results stays at the model level (it imports only model, errors and units), so it
+    # does not import export at load time: each method loads it by name when called. That
+    # also keeps pandas and xarray (optional extras, heavy) out of start-up.
+
+    def to_json(self, indent: int | None = 1) -> str:
+        """Every page as JSON, numbers or null with the flag beside each value
+        (schema version and layout: ``datcom_py.export``)."""
+        return _export().to_json(self, indent=indent)
+
+    @classmethod
+    def from_json(cls, text: str) -> "Results":
+        """The results a ``to_json`` text holds, cell for cell."""
+        return _export().from_json(text)
+
+    def to_dataframe(self, wide: bool = False, kinds: tuple[str, ...] | None = None):
+        """A ``pandas.DataFrame``: long (one row per cell, keyed by case, page,
+        Mach, altitude and alpha or deflection) or wide (one row per table row,
+        one column per coefficient). Needs the ``[pandas]`` extra."""
+        export = _export()
+        return export.to_dataframe(self, kinds or export.RESULT_KINDS, wide=wide)
+
+    def to_xarray(self, kind: str = "static"):
+        """One page kind as an ``xarray.Dataset`` over case, (configuration),
+        Mach, (altitude) and alpha or deflection. Needs the ``[xarray]`` extra."""
+        return _export().to_xarray(self, kind)
+
+
+def _export():
+    import importlib  # here, so that this block is the file's only change for the exports
+
+    return importlib.import_module("datcom_py.export")

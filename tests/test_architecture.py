@@ -66,8 +66,13 @@ FUNCTION_LEVEL_EXCEPTIONS = {
     ("datcom_py.checks", "datcom_py.units"): "the input checks are reworked in parallel; " + _OUTSIDE,
     ("datcom_py.cli", "datcom_py"): "``--version`` reads datcom_py.__version__ (the package itself, "
                                     "already imported)",
+    ("datcom_py.cli", "datcom_py.cli.run"): "a subcommand module, imported when the command line runs, "
+                                            "not when datcom_py.cli is imported",
+    ("datcom_py.cli", "datcom_py.errors"): _CLI.replace("a CLI subcommand module", "the CLI"),
     **{(f"datcom_py.cli.{name}", "*"): _CLI
        for name in ("check", "convert", "parity", "run", "sections", "stability", "validate")},
+    ("datcom_py.results", "importlib"): "Results' export methods load datcom_py.export when called "
+                                        "(results is model level, the export is not); " + _OUTSIDE,
     ("datcom_py.geometry.airfoils", "datcom_py.geometry.naca_classical"):
         "the airfoils <-> naca_classical cycle (KNOWN_CYCLES)",
     ("datcom_py.geometry.naca_six", "datcom_py.geometry.naca_classical"): _OUTSIDE,

@@ -24,8 +24,8 @@ from __future__ import annotations
 
 from datcom_py.engine.components import SECTION_BUILDERS, Build, needs_section_page
 from datcom_py.engine.pages import error_page
-from datcom_py.errors import UnsupportedConfiguration
-from datcom_py.results import Page
+from datcom_py.errors import NoMethod, UnsupportedConfiguration
+from datcom_py.results import Note, Page
 
 # EXPRnn variables (experimental data replacing a method's result) and the
 # components whose pages they change; a page containing one is not computed
@@ -154,7 +154,7 @@ def section_prologue(build: Build) -> tuple[list[Page], list[str]]:
                     raise UnsupportedConfiguration("no section module for this surface yet")
                 continue
             pages += builder(build)
-        except (UnsupportedConfiguration, NotImplementedError, ValueError) as exc:
+        except NoMethod as exc:
             message = f"{name} SECTION DEFINITION: {exc}"
             errors.append(message)
             pages.append(Page(kind="error", configuration=f"{name} SECTION DEFINITION", title="component",
@@ -183,5 +183,5 @@ def extra_pages_note(case) -> list[Page]:
         kinds.append("AUXILIARY AND PARTIAL OUTPUT")
     if not kinds:
         return []
-    return [Page(kind="note", notes=[f"0*** DATCOM-PY: {', '.join(kinds)} PAGES NOT PRINTED "
-                                     "(NOT IMPLEMENTED YET)"])]
+    return [Page(kind="note", marks=[Note(f"{', '.join(kinds)} PAGES", "NOT IMPLEMENTED YET",
+                                          verb="NOT PRINTED")])]

@@ -23,7 +23,7 @@ from datcom_py.engine import wing_body_tail as wbt
 from datcom_py.engine.body import body_point
 from datcom_py.engine.pages import condition_cells, not_computed_note, reference_values, single, static_block
 from datcom_py.engine.surface import theory_sections
-from datcom_py.errors import UnsupportedConfiguration
+from datcom_py.errors import NoMethod, UnsupportedConfiguration
 from datcom_py.geometry.body import BodyGeometry
 from datcom_py.geometry.planform import Planform
 from datcom_py.results import Cell, Page
@@ -44,11 +44,11 @@ class Build:
         if key not in self.cache:
             try:
                 self.cache[key] = (make(), None)
-            except (UnsupportedConfiguration, NotImplementedError, ValueError) as exc:
+            except NoMethod as exc:
                 self.cache[key] = (None, exc)
         value, error = self.cache[key]
         if error is not None:
-            raise UnsupportedConfiguration(str(error))
+            raise error
         return value
 
     def common(self, config: str, point, ref) -> dict:
@@ -188,7 +188,7 @@ def wing_body_tail_page(config: str):
         blocks = [static_block(columns, f.alpha_deg, f.alpha_given, case.deriv)]
         if down is not None:
             blocks.append(wbt.downwash_block(f.alpha_deg, f.alpha_given, down))
-        return [Page(kind="static", blocks=blocks, notes=not_computed_note(missing),
+        return [Page(kind="static", blocks=blocks, marks=not_computed_note(missing),
                      **build.common(config, point, tails.wing_body[3]))]
     return builder
 

@@ -44,7 +44,7 @@ from datcom_py.engine.surface import surface_alone_pages
 from datcom_py.engine.vertical import vertical_tail_alone_pages
 from datcom_py.engine.wing_body import wing_body_pages
 from datcom_py.engine.wing_body_tail_pages import configuration_pages
-from datcom_py.errors import UnsupportedConfiguration
+from datcom_py.errors import NoMethod, UnsupportedConfiguration
 from datcom_py.results import Page
 
 
@@ -133,7 +133,7 @@ def build_up_pages(case, flight) -> tuple[list[Page], list[str]]:
                     raise UnsupportedConfiguration(reason)
                 computed = builder(build, point)
                 pages += computed + _dynamic_after(build, config, point, computed)
-            except (UnsupportedConfiguration, NotImplementedError, ValueError) as exc:
+            except NoMethod as exc:
                 message = f"{config} MACH {point.mach:.3f}: {exc}"
                 errors.append(message)
                 pages.append(component_error(point, config, case.caseid, message))

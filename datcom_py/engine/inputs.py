@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from datcom_py.errors import UnsupportedConfiguration
+from datcom_py.errors import CaseInputError, UnsupportedConfiguration
 from datcom_py.geometry.airfoils import section_from_coordinates, section_from_designation
 
 # configuration -> (planform, characteristics namelist, card letter, SYNTHS apex, incidence)
@@ -52,6 +52,8 @@ def deck_section(case, characteristics: str, letter: str):
     leri = number(case, characteristics, "LERI")
 
     def arr(name):
+        if name not in values:  # XCORD without its partner (parsers.dcm does not check it yet)
+            raise CaseInputError(f"${characteristics} XCORD needs {name}")
         return np.asarray(values[name][:n], dtype=float)
 
     if number(case, characteristics, "TYPEIN", 1.0) == 2.0:

@@ -13,12 +13,13 @@ nothing of the engine but ``engine.inputs``.
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 
 from datcom_py.engine.inputs import number as _number
 from datcom_py.flight import FlightPoint
-from datcom_py.results import Block, Cell, Flag, Page
+from datcom_py.results import Block, Cell, Flag, Note, Page
 
 RAD = 57.29578  # the Fortran's degrees per radian (COMMON /CONSNT/)
 STATIC_COLUMNS = ("ALPHA", "CD", "CL", "CM", "CN", "CA", "XCP", "CLA", "CMA", "CYB", "CNB", "CLB")
@@ -129,10 +130,13 @@ def error_page(point: FlightPoint, config: str, caseid: str, message: str) -> Pa
                 condition=condition_cells(point), notes=[message])
 
 
-def not_computed_note(missing: dict[str, str]) -> list[str]:
-    """A marked line under the table naming the columns printed blank
-    because datcom-py lacks their method (DATCOM has one)."""
+def not_computed_note(missing: dict[str, str]) -> list[Note]:
+    """A mark under the table naming the columns printed blank because
+    datcom-py lacks their method (DATCOM has one); ``missing`` maps each
+    column to its reason (which names the handbook section)."""
     if not missing:
         return []
-    reasons = "; ".join(sorted(set(missing.values()))).replace("§", "SECTION ").upper()
-    return [f"0*** DATCOM-PY: {', '.join(missing)} NOT COMPUTED ({reasons})"]
+    reasons = sorted(set(missing.values()))
+    sections = ", ".join(dict.fromkeys(m.group(1) for r in reasons
+                                       for m in re.finditer(r"(?:§|SECTION )\s*(\d[\d.]*\d)", r)))
+    return [Note(", ".join(missing), "; ".join(reasons).replace("§", "SECTION ").upper(), sections)]

@@ -26,7 +26,7 @@ from datcom_py.engine.inputs import SURFACES, deck_section
 from datcom_py.engine.inputs import number as _number
 from datcom_py.engine.pages import condition_cells, error_page, not_computed_note, single, static_block
 from datcom_py.engine.surface_part import coordinates_page, panel_friction, planform_page
-from datcom_py.errors import UnsupportedConfiguration
+from datcom_py.errors import NoMethod, UnsupportedConfiguration
 from datcom_py.geometry.planform import Planform
 from datcom_py.methods.classical.section import (last_mach_zero_lift_angle, section_characteristics,
                                                  section_clmax, section_reference_chord)
@@ -34,14 +34,14 @@ from datcom_py.methods.classical.wing import (SectionData, given_characteristics
                                               wing_alone, with_given_characteristics)
 from datcom_py.methods.classical.wing_supersonic import supersonic_wing_alone
 from datcom_py.methods.classical.wing_transonic import transonic_wing_alone
-from datcom_py.results import Block, Cell, Flag, Page
+from datcom_py.results import Block, Cell, Flag, Note, Page
 
 MACH_COLUMNS = ("MACH", "LIFT-CURVE-SLOPE", "XAC")
 # printed after the INPUT DIMENSIONS line for a cranked or double-delta wing
 # (shared/oracle/lkampoli__ex2 cases 2 and 3, arktools__sprob)
 NOT_STRAIGHT_WARNING = "0*** WARNING *** WING NOT STRAIGHT TAPERED. UNIFORM SECTION ASSUMED."
-TRANSONIC_FAIRING_NOTE = "0*** DATCOM-PY: TRANSONIC WING: THE DATA FAIRING PAGE NOT PRINTED"
-PART_TWO_PANEL_NOTE = "0*** DATCOM-PY: PART PLANFORM PAGE OF A CURVED (TYPE 4) WING NOT PRINTED"
+TRANSONIC_FAIRING_NOTE = Note("TRANSONIC WING: THE DATA FAIRING PAGE", verb="NOT PRINTED")
+PART_TWO_PANEL_NOTE = Note("PART PLANFORM PAGE OF A CURVED (TYPE 4) WING", verb="NOT PRINTED")
 
 
 def reference_chord(planform) -> float:
@@ -340,10 +340,12 @@ def surface_static_page(result, flight, case, common) -> Page:
     for missing in result.missing:
         columns.setdefault(missing, (np.full(n, np.nan), np.full(n, int(Flag.BLANK))))
     block = static_block(columns, flight.alpha_deg, flight.alpha_given, case.deriv)
-    notes = not_computed_note(result.missing)
+    notes = []
     if "CD0_LINE" in result.scalars:  # HEADR's line under a supersonic two-panel wing (FORMAT 1PE10.3)
-        notes.append(f"0**  CD0={result.scalars['CD0_LINE']:10.3E}")
-    return Page(kind="static", blocks=[block], notes=notes, **common)
+        cd0 = float(result.scalars["CD0_LINE"])  # starred as an overflow when not finite
+        notes.append(f"0**  CD0={cd0:10.3E}" if math.isfinite(cd0) else "0**  CD0=" + "*" * 10)
+    return Page(kind="static", blocks=[block], notes=notes, marks=not_computed_note(result.missing),
+                **common)
 
 
 def surface_alone_pages(case, flight, config: str) -> tuple[list[Page], list[str]]:
@@ -357,7 +359,7 @@ def surface_alone_pages(case, flight, config: str) -> tuple[list[Page], list[str
                       reference={k: Cell.number(single(v)) for k, v in ref.items()})
         try:
             result = surface_result(case, flight, config, point, planform, data, ref, options)
-        except (UnsupportedConfiguration, NotImplementedError, ValueError) as exc:
+        except NoMethod as exc:
             message = f"MACH {point.mach:.3f}: {exc}"
             errors.append(message)
             pages.append(error_page(point, config, case.caseid, message))
@@ -368,12 +370,12 @@ def surface_alone_pages(case, flight, config: str) -> tuple[list[Page], list[str
         if config == "WING ALONE":
             pages += symmetric_flap_pages(case, flight, point, planform, data, result, ref, common, flap_state)
         if case.part and planform.kind == "curved":
-            pages.append(Page(kind="note", notes=[PART_TWO_PANEL_NOTE]))
+            pages.append(Page(kind="note", marks=[PART_TWO_PANEL_NOTE]))
         elif case.part or flight.regime(point.mach) == "transonic":  # the Fortran's transonic auxiliary page too
             panel_cf = panel_friction(planform, point, options) if planform.kind != "straight" else None
             pages.append(planform_page(planform, xw=_number(case, "SYNTHS", apex, 0.0), xcg=ref["XCG"],
                                        cd0=result.scalars["CD0"], cf=result.scalars["CF"], panel_cf=panel_cf,
                                        **common))
             if flight.regime(point.mach) == "transonic":
-                pages.append(Page(kind="note", notes=[TRANSONIC_FAIRING_NOTE]))
+                pages.append(Page(kind="note", marks=[TRANSONIC_FAIRING_NOTE]))
     return pages, errors
