@@ -17,6 +17,15 @@ Shape::
                           the row key, e.g. ALPHA)
           scalars         {name: Cell} single values printed on the page
 
+Units: each ``CaseResult.units`` names the unit system of its dimensional
+cells (flight condition, reference dimensions, body/planform lengths):
+``"FT"`` (DATCOM's internal English units: ft, ft/s, lb/ft^2, deg R, 1/ft,
+ft^2) for results straight from the engine, which converts the deck's DIM
+on input; the DIM the Fortran printed (``"FT"``, ``"IN"``, ``"M"``, ``"CM"``)
+for results read from a report by ``parsers.out``. Coefficients and
+derivatives carry no unit system. Consumers convert at their own boundary
+(``datcom_py.units.factor``), never assume feet.
+
 A ``Cell`` keeps the value, a flag for what DATCOM printed instead of a
 number (blank, ``NDM``, ``NA``, ``******``, NaN) and, when read from a
 report, the text as printed (parity's tolerance depends on its digits).
@@ -126,6 +135,7 @@ class CaseResult:
     caseid: str = ""
     pages: list[Page] = field(default_factory=list)
     errors: list[str] = field(default_factory=list)
+    units: str = "FT"  # unit system of the dimensional cells (see the module docstring)
 
 
 @dataclass

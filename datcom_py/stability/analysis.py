@@ -81,7 +81,8 @@ def format_report(result: Analysis) -> str:
     """Plain-text report: modes, MIL-F-8785C levels, stability verdicts."""
     case = result.case
     cls, cat = handling.normalise(case.airplane_class, case.category)
-    lines = [f"STABILITY ANALYSIS  {case.name}   axes: {case.axes}   V = {_fmt(case.flight.airspeed)}",
+    speed = {"FT": "ft/s", "M": "m/s"}.get(case.units or "", "(input units)")
+    lines = [f"STABILITY ANALYSIS  {case.name}   axes: {case.axes}   V = {_fmt(case.flight.airspeed)} {speed}",
              f"MIL-F-8785C class {cls}, category {cat}", "",
              f"{'mode':<14}{'roots':<34}{'wn':>9}{'zeta':>9}{'T1/2':>9}{'T2':>9}{'tau':>9}  level"]
     for name, mode in result.modes.items():

@@ -18,9 +18,16 @@ Not computed by Digital DATCOM (no method): CYr and the speed derivatives
 CLu, CDu, Cmu: taken as 0 (Nelson 1998 §4.x low-speed practice) and named
 in the notes of every case built here.
 
+Units are converted here, at the boundary: the page's VELOCITY, PRESSURE,
+TEMPERATURE, SREF, CBARR and BLREF are in the case's ``CaseResult.units``
+(feet from the engine, the deck's DIM from a Fortran report) and are taken
+into the mass file's unit system (``ft``: ft, slug, lbf; ``m``: m, kg, N)
+with the factors of the Fortran's input conversion (``datcom_py.units``),
+so a deck and its report give the same stability case.
+
 Reference flight: level (gamma = 0) at the page's MACH, VELOCITY,
 PRESSURE, TEMPERATURE; density rho = P / (R T) (R = 1716.49 ft lbf/(slug
-degR) with DIM FT, 287.053 J/(kg K) with DIM M); alpha at the trim lift
+degR) in ft units, 287.053 J/(kg K) in m units); alpha at the trim lift
 CL = W / (qbar S) (linear interpolation of the CL column), unless the mass
 file gives alpha_deg. Pitch trim (CM = 0) is not imposed: DATCOM's static
 CM is untrimmed.
@@ -35,6 +42,7 @@ from pathlib import Path
 
 import numpy as np
 
+from datcom_py import units as deck_units
 from datcom_py.errors import DatcomError
 from datcom_py.results import CaseResult, Flag, Page, Results
 from datcom_py.stability import io, linear
@@ -54,6 +62,16 @@ PROVIDERS = {
     **{name: "the DAMP control card (dynamic-derivative page)" for name in DYNAMIC},
 }
 GAS_CONSTANT = {"FT": 1716.49, "M": 287.053}  # ft lbf/(slug degR), J/(kg K)
+# Printed units of the stability quantities, per mass-file unit system.
+UNIT_LABELS = {
+    "FT": {"velocity": "ft/s", "density": "slug/ft^3", "pressure": "lbf/ft^2",
+           "temperature": "degR", "area": "ft^2", "length": "ft", "gravity": "ft/s^2"},
+    "M": {"velocity": "m/s", "density": "kg/m^3", "pressure": "N/m^2",
+          "temperature": "K", "area": "m^2", "length": "m", "gravity": "m/s^2"},
+}
+# ERRATA (report.units): with DIM CM the Fortran prints pressure in N/m^2
+# under an N/CM**2 label; the printed number is converted as N/m^2.
+_PRINTED_PRESSURE = {"CM": "M"}
 NOT_COMPUTED = ("cy_r", "cl_u", "cd_u", "cm_u")
 
 
@@ -71,8 +89,11 @@ class MissingDerivatives(DatcomError):
 @dataclass(frozen=True)
 class MassInput:
     """The mass file: [mass] weight or mass, ix, iy, iz, ixz; [flight]
-    gravity, units ("ft" | "m", must match the deck's DIM), optional mach,
-    case, alpha_deg; [handling] as in ``io``. Same units as the deck:
+    gravity, units ("ft" | "m": the unit system of this file; the results
+    are converted to it whatever the deck's DIM), optional mach,
+    case, alpha_deg; [handling] as in ``io``; [derivatives] optional values
+    (per rad, DATCOM's column names) for derivatives the results do not
+    give (NDM, NA, no page), each named in the notes. Units of the file:
     lbf or N, slug or kg, slug ft^2 or kg m^2, ft/s^2 or m/s^2."""
 
     mass: linear.MassProperties
@@ -85,12 +106,13 @@ class MassInput:
     category: str = "B"
     n_alpha: float | None = None
     name: str = ""
+    supplied: dict[str, float] = field(default_factory=dict)
 
 
 def load_mass(path: str | Path) -> MassInput:
     path = Path(path)
     data = tomllib.loads(path.read_text(encoding="utf-8"))
-    unknown = sorted(set(data) - {"mass", "flight", "handling", "source"})
+    unknown = sorted(set(data) - {"mass", "flight", "handling", "derivatives", "source"})
     if unknown:
         raise ValueError(f"{path}: unknown section(s) {', '.join(unknown)}")
     m, f, h = dict(data.get("mass", {})), dict(data.get("flight", {})), dict(data.get("handling", {}))
@@ -102,6 +124,8 @@ def load_mass(path: str | Path) -> MassInput:
             raise ValueError(f"{path}: missing {key!r}")
     if "mass" not in m and "weight" not in m:
         raise ValueError(f"{path}: [mass]: give mass or weight")
+    supplied = {str(k).upper(): float(v) for k, v in data.get("derivatives", {}).items()}
+    io._pick(supplied, "derivatives", set(REQUIRED))
     units = str(f["units"]).upper()
     if units not in GAS_CONSTANT:
         raise ValueError(f"{path}: [flight] units must be 'ft' or 'm', not {f['units']!r}")
@@ -111,12 +135,15 @@ def load_mass(path: str | Path) -> MassInput:
                                  ixz=float(m.get("ixz", 0.0)))
     return MassInput(mass=mass, gravity=g, units=units, mach=f.get("mach"), case=f.get("case"),
                      alpha_deg=f.get("alpha_deg"), airplane_class=str(h.get("class", "I")),
-                     category=str(h.get("category", "B")), n_alpha=h.get("n_alpha"), name=path.stem)
+                     category=str(h.get("category", "B")), n_alpha=h.get("n_alpha"), name=path.stem,
+                     supplied=supplied)
 
 
 @dataclass(frozen=True)
 class TakenDerivatives:
-    """The derivatives taken (per rad), where from, and at which alpha."""
+    """The derivatives taken (per rad), where from, and at which alpha;
+    ``flight`` and ``geometry`` in the mass file's ``units``, converted
+    from the Results case's ``source_units``."""
 
     case_index: int
     configuration: str
@@ -126,6 +153,10 @@ class TakenDerivatives:
     flight: linear.FlightCondition
     geometry: linear.Geometry
     notes: tuple[str, ...] = field(default=())
+    units: str = "FT"
+    source_units: str = "FT"
+    pressure: float = math.nan
+    temperature: float = math.nan
 
 
 def _value(cells: dict, key: str) -> float | None:
@@ -203,8 +234,12 @@ def _at(page: Page, name: str, alpha: float) -> tuple[float | None, str]:
     if col is None:
         return None, f"no {name} column on the {page.kind} page"
     alphas, cells = col
-    if cells and cells[0].is_value and all(c.flag is Flag.BLANK for c in cells[1:]):
-        return cells[0].value, ""  # printed on the first row only: alpha-independent
+    if cells and all(c.flag is Flag.BLANK for c in cells[1:]):
+        if cells[0].is_value:
+            return cells[0].value, ""  # printed on the first row only: alpha-independent
+        if cells[0].flag is not Flag.BLANK:
+            text = cells[0].text or cells[0].flag.name
+            return None, f"printed {text!r} (first row only, alpha-independent)"
     if not alphas[0] <= alpha <= alphas[-1]:
         return None, f"alpha {alpha:.3f} deg outside the printed {alphas[0]:g}..{alphas[-1]:g}"
     i = int(np.clip(np.searchsorted(alphas, alpha), 1, len(alphas) - 1))
@@ -245,21 +280,34 @@ def _cd_alpha(page: Page, alpha: float) -> tuple[float | None, str]:
     return float(np.interp(alpha, pts[:, 0], slope)), ""
 
 
-def _flight(page: Page, mass: MassInput) -> linear.FlightCondition:
+def convert(value: float, kind: str, source: str, target: str) -> float:
+    """``value`` of unit ``kind`` from unit system ``source`` (a Results
+    case's units) to ``target`` (FT or M), through DATCOM's internal units."""
+    if kind == "pressure":
+        source = _PRINTED_PRESSURE.get(source, source)
+    return value * deck_units.factor(kind, source) / deck_units.factor(kind, target)
+
+
+def _flight(page: Page, mass: MassInput, source: str) -> tuple[linear.FlightCondition, float, float]:
+    """(flight, pressure, temperature) in the mass file's units."""
     names = ("VELOCITY", "PRESSURE", "TEMPERATURE")
     v, p, t = (_value(page.condition, k) for k in names)
     if None in (v, p, t):
         absent = [k for k, x in zip(names, (v, p, t)) if x is None]
         raise ValueError(f"flight condition without {', '.join(absent)} ($FLTCON VINF, PINF, TINF or ALT)")
+    v, p, t = (convert(x, kind, source, mass.units)
+               for x, kind in ((v, "velocity"), (p, "pressure"), (t, "temperature")))
     rho = p / (GAS_CONSTANT[mass.units] * t)
-    return linear.FlightCondition(airspeed=v, density=rho, gravity=mass.gravity)
+    return linear.FlightCondition(airspeed=v, density=rho, gravity=mass.gravity), p, t
 
 
-def _geometry(page: Page) -> linear.Geometry:
+def _geometry(page: Page, source: str, target: str) -> linear.Geometry:
     s, c, b = (_value(page.reference, k) for k in ("SREF", "CBARR", "BLREF"))
     if None in (s, c, b):
         raise ValueError("reference dimensions SREF, CBARR, BLREF not all printed ($OPTINS)")
-    return linear.Geometry(area=s, span=b, chord=c)
+    return linear.Geometry(area=convert(s, "area", source, target),
+                           span=convert(b, "length", source, target),
+                           chord=convert(c, "length", source, target))
 
 
 def take_derivatives(results: Results, mass: MassInput,
@@ -268,26 +316,49 @@ def take_derivatives(results: Results, mass: MassInput,
     ``MissingDerivatives`` naming all that are missing and what provides them.
     ``cards`` maps a case index to the deck's (DERIV, DIM) cards when known."""
     case, static, dynamic = select_pages(results, mass)
-    deriv, dim = (cards or {}).get(case.index, (None, None))
-    if dim is not None and dim.upper() not in GAS_CONSTANT:
-        raise ValueError(f"DIM {dim.upper()} decks are not supported for stability: use DIM FT or DIM M")
-    if dim is not None and dim.upper() != mass.units:
-        raise ValueError(f"the mass file's units {mass.units} differ from the deck's DIM {dim.upper()}")
-    flight, geometry = _flight(static, mass), _geometry(static)
+    deriv = (cards or {}).get(case.index, (None, None))[0]
+    source = case.units.upper()
+    if source not in deck_units.DIMS:
+        raise ValueError(f"case {case.index}: unknown unit system {case.units!r} of the results")
+    flight, pressure, temperature = _flight(static, mass, source)
+    geometry = _geometry(static, source, mass.units)
     if mass.alpha_deg is not None:
         alpha = float(mass.alpha_deg)
     else:
         alpha = trim_alpha(static, mass.mass.mass * mass.gravity / (flight.qbar * geometry.area))
-    values, missing = {}, []
+    values, missing, supplied = _derivatives(static, dynamic, alpha, deriv, mass.supplied)
+    mach = _value(static.condition, "MACH")
+    if missing:
+        raise MissingDerivatives(missing, context=f"case {case.index} MACH {mach:.3f} "
+                                 f"{static.configuration}")
+    notes = (f"derivatives from case {case.index} {static.configuration.strip()} at MACH {mach:.3f}, "
+             f"alpha = {alpha:.3f} deg" + (" (trim CL = W/(qS))" if mass.alpha_deg is None else ""),
+             "CYr, CLu, CDu, Cmu: no Digital DATCOM method; taken as 0",
+             "pitch trim (CM = 0) not imposed: DATCOM's static CM is untrimmed")
+    notes += tuple(f"{name} = {mass.supplied[name]:.5g} /rad from the mass file [derivatives]: "
+                   f"the results give none ({why})" for name, why in supplied)
+    return TakenDerivatives(case.index, static.configuration, mach, alpha, values, flight,
+                            geometry, notes, units=mass.units, source_units=source,
+                            pressure=pressure, temperature=temperature)
+
+
+def _derivatives(static: Page, dynamic: Page | None, alpha: float, deriv: str | None,
+                 given: dict[str, float]) -> tuple[dict[str, float], list, list[tuple[str, str]]]:
+    """(values per rad, missing, [(name, why)] filled from the mass file)."""
+    values, missing, supplied = {}, [], []
     for name in REQUIRED:
         page = static if name in STATIC else dynamic
-        if page is None:
-            missing.append((name, "no dynamic-derivative page", PROVIDERS[name]))
-            continue
-        value, why = _at(page, name, alpha)
+        value, why = (None, "no dynamic-derivative page") if page is None else _at(page, name, alpha)
         if value is None:
-            missing.append((name, why, PROVIDERS[name]))
+            if name in given:
+                values[name] = given[name]
+                supplied.append((name, why))
+            else:
+                missing.append((name, why, PROVIDERS[name]))
             continue
+        if name in given:
+            raise ValueError(f"[derivatives] {name}: the results give it ({value:.5g} at alpha "
+                             f"{alpha:.3f} deg); give values only for derivatives they lack")
         if name in ANGLE_DERIVATIVES and not _per_radian(page, deriv):
             value *= 180.0 / math.pi
         values[name] = value
@@ -295,15 +366,7 @@ def take_derivatives(results: Results, mass: MassInput,
     if cd_alpha is None:
         missing.append(("CD_alpha", why, PROVIDERS["CD"]))
     values["CD_alpha"] = cd_alpha
-    mach = _value(static.condition, "MACH")
-    if missing:
-        raise MissingDerivatives(missing, context=f"case {case.index} MACH {mach} {static.configuration}")
-    notes = (f"derivatives from case {case.index} {static.configuration.strip()} at MACH {mach}, "
-             f"alpha = {alpha:.3f} deg" + (" (trim CL = W/(qS))" if mass.alpha_deg is None else ""),
-             "CYr, CLu, CDu, Cmu: no Digital DATCOM method; taken as 0",
-             "pitch trim (CM = 0) not imposed: DATCOM's static CM is untrimmed")
-    return TakenDerivatives(case.index, static.configuration, mach, alpha, values, flight,
-                            geometry, notes)
+    return values, missing, supplied
 
 
 def stability_case(taken: TakenDerivatives, mass: MassInput) -> io.StabilityCase:
@@ -319,11 +382,23 @@ def stability_case(taken: TakenDerivatives, mass: MassInput) -> io.StabilityCase
         name=mass.name or f"case {taken.case_index}", geometry=taken.geometry, mass=mass.mass,
         flight=taken.flight, axes="stability", longitudinal=lon, lateral=lat,
         airplane_class=mass.airplane_class, category=mass.category, n_alpha=mass.n_alpha,
-        root_locus={})
+        root_locus={}, units=taken.units)
 
 
 def format_taken(taken: TakenDerivatives) -> str:
-    """The derivatives used (per rad), in DATCOM's column names."""
+    """The flight condition and reference dimensions used (with their
+    units, the printed precision of DATCOM's pages) and the derivatives
+    used (per rad), in DATCOM's column names."""
+    u = UNIT_LABELS[taken.units]
+    f, g = taken.flight, taken.geometry
+    converted = (f" (converted from the results' {taken.source_units})"
+                 if taken.source_units != taken.units else "")
+    flight = (f"flight used: MACH {taken.mach:.3f}, V = {f.airspeed:.5g} {u['velocity']}, "
+              f"P = {taken.pressure:.5g} {u['pressure']}, T = {taken.temperature:.5g} "
+              f"{u['temperature']}, rho = {f.density:.5g} {u['density']}, "
+              f"g = {f.gravity:.5g} {u['gravity']}{converted}")
+    reference = (f"reference used: S = {g.area:.5g} {u['area']}, cbar = {g.chord:.5g} {u['length']}, "
+                 f"b = {g.span:.5g} {u['length']}")
     names = REQUIRED + ("CD_alpha",)
     cells = [f"{n} = {taken.values[n]:.5g}" for n in names]
-    return "derivatives used (per rad): " + ", ".join(cells) + "\n"
+    return "\n".join([flight, reference, "derivatives used (per rad): " + ", ".join(cells)]) + "\n"

@@ -6,7 +6,9 @@ Layout (any consistent unit set; angles in degrees where a key ends in
     [geometry]  area, span, chord
     [mass]      weight or mass, ix, iy, iz, ixz
     [flight]    airspeed, density, gravity, dynamic_pressure (optional),
-                alpha0_deg, gamma0_deg, axes = "stability" | "body"
+                alpha0_deg, gamma0_deg, axes = "stability" | "body",
+                units = "ft" | "m" (optional: names the unit set for the
+                printout; the numbers are used as given)
     [longitudinal]              LongitudinalCoefficients fields (cl, cd, ...)
     [longitudinal_dimensional]  or LongitudinalDimensional fields (xu, ...)
     [lateral]                   LateralCoefficients fields (cy_beta, ...)
@@ -50,6 +52,7 @@ class StabilityCase:
     category: str
     n_alpha: float | None
     root_locus: dict[str, Any]
+    units: str | None = None  # "FT" | "M" when known (labels the printout), else None
 
     def longitudinal_dimensional(self) -> linear.LongitudinalDimensional | None:
         if isinstance(self.longitudinal, linear.LongitudinalCoefficients):
@@ -123,7 +126,10 @@ def load(path: str | Path) -> StabilityCase:
         raise ValueError(f"{path}: unknown section(s) {', '.join(unknown)}")
     flight_in = dict(data["flight"])
     _pick(flight_in, "flight", {"airspeed", "density", "gravity", "dynamic_pressure",
-                                "alpha0_deg", "gamma0_deg", "axes"})
+                                "alpha0_deg", "gamma0_deg", "axes", "units"})
+    units = str(flight_in["units"]).upper() if "units" in flight_in else None
+    if units not in (None, "FT", "M"):
+        raise ValueError(f"[flight] units must be 'ft' or 'm', not {flight_in['units']!r}")
     flight = linear.FlightCondition(
         airspeed=float(flight_in["airspeed"]), density=float(flight_in.get("density", 0.0)),
         gravity=float(flight_in["gravity"]), alpha0=math.radians(flight_in.get("alpha0_deg", 0.0)),
@@ -151,7 +157,7 @@ def load(path: str | Path) -> StabilityCase:
         name=path.stem, geometry=geometry, mass=mass, flight=flight,
         axes=flight_in.get("axes", "stability"), longitudinal=lon, lateral=lat,
         airplane_class=str(handling.get("class", "I")), category=str(handling.get("category", "B")),
-        n_alpha=handling.get("n_alpha"), root_locus=dict(data.get("root_locus", {})))
+        n_alpha=handling.get("n_alpha"), root_locus=dict(data.get("root_locus", {})), units=units)
 
 
 def _either(data: dict[str, Any], name: str, coefficients: type, dimensional: type) -> Any:

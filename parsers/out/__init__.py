@@ -10,6 +10,9 @@ Tables are read by column position (``parsers.out.lines``), so a blank cell
 is ``Flag.BLANK`` and every ``Cell`` keeps its printed text. A page whose
 title is unknown is still read as plain tables and named in
 ``Results.warnings``; nothing is skipped silently.
+``CaseResult.units`` is the DIM the Fortran printed the case in: the "INPUT
+DIMENSIONS ARE IN ..." line, else the altitude unit of the FLIGHT CONDITIONS
+unit line (FT, IN, M or CM); the report's numbers are kept as printed.
 """
 
 from __future__ import annotations
@@ -22,6 +25,8 @@ from datcom_py.results import CaseResult, Page, Results
 
 from .deck_pages import CardCheck, conerr_cards, conerr_errors
 from .pages import RESULT_KINDS, parse_page, split_pages
+
+_DIMS = ("FT", "IN", "M", "CM")
 
 __all__ = ["read_report", "count_values", "RESULT_KINDS", "CardCheck", "conerr_cards",
            "conerr_errors"]
@@ -62,6 +67,7 @@ def read_report(source: str | os.PathLike) -> Results:
     results = Results(source=name)
     pending: list[Page] = []
     current: CaseResult | None = None
+    units: dict[int, str] = {}  # id(page) -> printed unit system
     for number, lines in enumerate(split_pages(text), start=1):
         try:
             pages, warning = parse_page(lines)
@@ -69,7 +75,10 @@ def read_report(source: str | os.PathLike) -> Results:
             raise ReportError(f"{name}: page {number} ({lines[0].strip()[:60]!r}): {exc}") from exc
         if warning:
             results.warnings.append(f"{name}: page {number}: {warning}")
+        printed = _printed_units(lines)
         for page in pages:
+            if printed:
+                units[id(page)] = printed
             if page.kind == "echo":
                 current = CaseResult(index=len(results.cases) + 1)
                 current.pages.extend(pending)
@@ -86,7 +95,23 @@ def read_report(source: str | os.PathLike) -> Results:
         case.index = i
         case.caseid = _caseid(case)
         case.errors = _case_errors(case)
+        case.units = next((units[id(p)] for p in case.pages if id(p) in units), "FT")
     return results
+
+
+def _printed_units(lines: list[str]) -> str | None:
+    """The unit system a page prints in: its "INPUT DIMENSIONS ARE IN ..."
+    line, else the first word of the unit line under FLIGHT CONDITIONS."""
+    for i, line in enumerate(lines):
+        if "INPUT DIMENSIONS ARE IN" in line:
+            word = line.split("INPUT DIMENSIONS ARE IN", 1)[1].split(",")[0].strip().upper()
+            if word in _DIMS:
+                return word
+        if "FLIGHT CONDITIONS" in line and i + 3 < len(lines):
+            words = lines[i + 3].split()
+            if words and words[0].upper() in _DIMS:
+                return words[0].upper()
+    return None
 
 
 def _case_errors(case: CaseResult) -> list[str]:
