@@ -60,11 +60,39 @@ def test_stepwise_schwarz_weights_decide_every_published_model():
         p_eig = np.linalg.eigvalsh(weights.p)
         assert (p_eig.min() > 0.0) == (verdict == wfm.STABLE), name
         s_eig = np.linalg.eigvalsh(weights.form)
-        assert s_eig.max() <= 1e-9 * np.abs(s_eig).max(), name
+        assert s_eig.max() <= EIGH_ERROR * np.abs(s_eig).max(), name
         x = rng.uniform(-0.1, 0.1, (20, 4))
         w = weights.weights(x)
-        assert np.allclose(np.sum(x * w * (x @ a.T), axis=1), np.einsum("ij,jk,ik->i", x, weights.form, x),
-                           rtol=1e-7, atol=1e-12 * np.abs(weights.form).max())
+        error = np.abs(np.sum(x * w * (x @ a.T), axis=1) - np.einsum("ij,jk,ik->i", x, weights.form, x))
+        assert np.all(error <= identity_bound(a, weights.p, x)), name
+
+
+# eigvalsh is backward stable: each computed eigenvalue of the symmetric F is
+# within p(n) eps ||F||_2 of an exact one (Golub & Van Loan 8.4); p(n) = 8 n^2
+# covers n = 4. F = t_n t_n^T (-2 b1 v_n) is exactly rank one and negative
+# semi-definite, so its n - 1 zero eigenvalues come out within that bound.
+EIGH_ERROR = 8 * 4**2 * np.finfo(float).eps
+
+
+def identity_bound(a: np.ndarray, p: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Rounding bound of W(x) = sum x_k w_k (A x)_k against x^T F x.
+
+    The identity 2 x^T P A x = x^T F x is exact when T A T^-1 = S. T is
+    built by inverting the Krylov basis K of A (``schwarz_transform``), so
+    in floating point T A T^-1 = S + dS with ||dS|| <~ eps kappa(K) ||A||,
+    kappa the 2-norm condition number of the best basis; the identity is
+    then off by 2 y^T D dS y <~ 2 eps kappa ||P|| ||A|| |x|^2. Forming the
+    sums of n products adds n eps of the same scale (Higham 3.1), so the
+    stated bound is 2 n eps (kappa + 1) ||P|| ||A|| |x|^2. Measured errors
+    on the 24 models stay below 2 % of it under the OpenBLAS kernels tried;
+    the bound is at most 1.1e-5 of the largest |W| sampled (747 FC7
+    longitudinal, kappa 44, cond(T) 5e7), and F scaled by 1 + 1e-5 fails on
+    every one of the 24 models.
+    """
+    n = a.shape[0]
+    kappa = min(np.linalg.cond(cw._krylov(a, v)) for v in list(np.eye(n)) + [np.ones(n)])
+    scale = np.linalg.norm(p, 2) * np.linalg.norm(a, 2) * np.sum(x * x, axis=1)
+    return 2.0 * n * np.finfo(float).eps * (kappa + 1.0) * scale
 
 
 @pytest.mark.parametrize("alpha", [20, 28, 38])
