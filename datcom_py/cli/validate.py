@@ -6,10 +6,12 @@
 and one ``nose_<airfoil>.png`` per airfoil (fitted ellipse over the nose points).
 
 ``neely-wing``: NACA TN 1270 wing, improved wing lift (nonlinear lifting
-line, CLmax) against the experiment. Writes ``neely_wing.csv/.md`` (CL at
+line, CLmax) and the classical wing-alone CL of the engine for the same wing
+(``comparisons.validation.classical_wing``) against the experiment. Writes ``neely_wing.csv/.md`` (CL at
 each experimental alpha and CLmax), ``neely_thesis_clmax.csv/.md`` (the
 thesis Table 2.2 wing: its eq 2.1/2.2 CLmax and ours), ``neely_sections.csv``
-(section data per station) and ``neely_wing_cl_alpha.png``.
+(section data per station), ``neely_classical_deck.dcm`` (the classical
+wing's deck) and ``neely_wing_cl_alpha.png``.
 """
 
 from __future__ import annotations
@@ -128,10 +130,13 @@ def run(args) -> int:
     if not (shared / "seed").exists():
         print(f"datcom-py validate: reference material not found at {shared} (use --shared)")
         return 2
+    from comparisons.error_table import ErrorTable
+
     runner = run_neely_wing if args.case == "neely-wing" else run_le_radius
     tables = runner(Path(args.output), shared, plots=not args.no_plots)
     for table in tables.values():
-        print(table.to_text())
+        if isinstance(table, ErrorTable):  # the runners also return the method results
+            print(table.to_text())
     print(f"written to {args.output}")
     return 0
 
@@ -193,6 +198,7 @@ def run_neely_wing(out: Path, shared: Path, plots: bool = True) -> dict:
 
     from comparisons.experiment import load_experiment
     from comparisons.validation import neely_wing as case
+    from comparisons.validation.classical_wing import classical_wing_lift, describe
 
     out.mkdir(parents=True, exist_ok=True)
     exp = load_experiment(case.EXPERIMENT_CL, shared)
@@ -200,9 +206,10 @@ def run_neely_wing(out: Path, shared: Path, plots: bool = True) -> dict:
     grid = np.arange(np.floor(a_exp.min()), np.ceil(a_exp.max()) + 0.25, 0.25)
     ours = improved_wing(case.EXPERIMENT_WING, shared, np.union1d(grid, a_exp))
     wing, eqs = ours["wing"], ours["phillips_alley"]
-    curves = {"improved": (wing.alpha_deg, wing.lift_coefficient)}
-    clmax = {"improved": wing.clmax_first_station}
-    # the classical wing (branch wing) joins here: curves["classical"] = (alpha, CL), clmax["classical"] = ...
+    classical = classical_wing_lift(case.EXPERIMENT_WING)
+    curves = {"improved": (wing.alpha_deg, wing.lift_coefficient),
+              "classical": (classical.alpha_deg, classical.lift_coefficient)}
+    clmax = {"improved": wing.clmax_first_station, "classical": classical.clmax}
     notes = (f"experiment: {exp.provenance}",
              f"improved: nonlinear lifting line, 40 stations, 10 defining sections ({ours['stations'][0].airfoil}"
              f" -> {ours['stations'][-1].airfoil}); CLmax where the first station reaches its clmax, at alpha = "
@@ -213,6 +220,8 @@ def run_neely_wing(out: Path, shared: Path, plots: bool = True) -> dict:
              "section data: alpha_0 thin-airfoil (improved set), cl_alpha Weber/Fortran at the station Re, clmax "
              "Fortran MAXCL at the station Re, cl(alpha) shape of Abbott & von Doenhoff NACA 4412 "
              "(shared/expdata/ubem2d_avd)",
+             describe(classical) + f"; quarter chord unswept, TWISTA {case.EXPERIMENT_WING.geometric_twist_deg:g}"
+             " deg (deck: neely_classical_deck.dcm)",
              "discrepancy: the experiment file is the AR-8 wing (4416 -> 4412, -4.5 deg, Re 4.32e6, M 0.13); thesis "
              "Table 2.2 is an AR-10.05 wing (4420 -> 4412, -3.5 deg, Re 3.49e6, M 0.35) with CLmax 1.37")
     main = case.build_table(alpha_test=a_exp, cl_test=cl_exp, clmax_test=float(cl_exp.max()),
@@ -227,15 +236,18 @@ def run_neely_wing(out: Path, shared: Path, plots: bool = True) -> dict:
     # the thesis's total twist: geometric -3.5 plus its printed aerodynamic -3.4 deg, imposed as geometric
     total = replace(thesis_wing, geometric_twist_deg=thesis_wing.geometric_twist_deg + case.THESIS_AERODYNAMIC_TWIST)
     t_total = improved_wing(total, shared, np.arange(-6.0, 24.01, 0.5))["wing"]
+    t_classical = classical_wing_lift(thesis_wing)
     side = case.build_thesis_clmax_table(thesis=thesis, ours={
         "improved (first station)": tw.clmax_first_station, "improved eq 2.2": teq.without_stall_factor,
         "improved eq 2.1": teq.with_stall_factor,
-        "improved (first station), twist -6.9": t_total.clmax_first_station}, notes=(
+        "improved (first station), twist -6.9": t_total.clmax_first_station,
+        "classical": t_classical.clmax}, notes=(
         "thesis wing per thesis Table 2.2 (aerodynamic twist from our sections, not the printed -3.4 deg; "
         "the last column imposes the thesis's total -6.9 deg as linear geometric twist)",
         f"ours: CL_alpha {tw.lift_slope_per_deg:.5f} /deg, total twist {tw.total_twist_deg:.3f} deg, "
         f"kappa_LOmega {t_ours['factors'].twist_factor:.4f}, kappa_Ls {teq.stall_factor:.4f}, "
-        f"(CL/cl~max)_0 {teq.cl_ratio:.4f}, cl~max {teq.section_clmax:.4f}"))
+        f"(CL/cl~max)_0 {teq.cl_ratio:.4f}, cl~max {teq.section_clmax:.4f}",
+        describe(t_classical)))
     for stem, table in (("neely_wing", main), ("neely_thesis_clmax", side)):
         (out / f"{stem}.csv").write_text(table.to_csv())
         (out / f"{stem}.md").write_text(table.to_markdown())
@@ -246,5 +258,6 @@ def run_neely_wing(out: Path, shared: Path, plots: bool = True) -> dict:
     (out / "neely_sections.csv").write_text("\n".join(lines) + "\n")
     if plots:
         _plot_neely(out / "neely_wing_cl_alpha.png", a_exp, cl_exp, curves, clmax)
+    (out / "neely_classical_deck.dcm").write_text(classical.deck)
     return {"neely_wing": main, "thesis_clmax": side, "improved": ours, "thesis_improved": t_ours,
-            "thesis_total_twist": t_total}
+            "thesis_total_twist": t_total, "classical": classical, "thesis_classical": t_classical}

@@ -134,3 +134,76 @@ def test_cli_knows_the_case_and_reports_missing_reference(tmp_path, capsys):
     assert code == 2 and "reference material not found" in capsys.readouterr().out
     with pytest.raises(SystemExit):
         main(["validate", "--case", "no-such-case", "-o", str(tmp_path)])
+
+
+def _csv_rows(path):
+    import csv
+
+    lines = [ln for ln in path.read_text().splitlines() if not ln.startswith("#")]
+    return list(csv.DictReader(lines))
+
+
+def test_cli_neely_wing_exits_0_with_a_classical_column(tmp_path, capsys):
+    """``datcom-py validate --case neely-wing -o DIR`` (it used to die after
+    writing, on a dict without ``to_text``): exit 0, every file written, and
+    a classical column (the engine's wing-alone CL for the same wing) with a
+    value on every experimental alpha row. The column is what ``datcom-py``
+    prints for the deck it wrote (neely_classical_deck.dcm): the report's CL
+    is printed to 3 decimals, the table to 4, so they agree within 5e-4 +
+    5e-5. Its lift slope is the DATCOM (Polhamus) slope of the planform
+    (Datcom 4.1.3.2, AR 8, unswept quarter chord, beta = sqrt(1 - 0.13^2)),
+    2 pi A / (2 + sqrt(A^2 beta^2 / kappa^2 (1 + tan^2 L_c/2 / beta^2) + 4)),
+    for a section slope ratio kappa between 0.95 and 1.10."""
+    require_shared(SHARED / "expdata")
+    from datcom_py.cli import main
+    from parsers.out import read_report
+
+    out = tmp_path / "neely"
+    assert main(["validate", "--case", "neely-wing", "-o", str(out), "--no-plots"]) == 0
+    assert "classical" in capsys.readouterr().out
+    for name in ("neely_wing.csv", "neely_wing.md", "neely_thesis_clmax.csv", "neely_thesis_clmax.md",
+                 "neely_sections.csv", "neely_classical_deck.dcm"):
+        assert (out / name).stat().st_size > 0, name
+    rows = _csv_rows(out / "neely_wing.csv")
+    alpha_rows = [r for r in rows if r["item"].startswith("CL at alpha")]
+    assert len(alpha_rows) == 26 and all(r["classical"] not in ("", "NDM") for r in alpha_rows)
+    clmax_row = next(r for r in rows if r["item"] == "CLmax")
+    assert clmax_row["classical"] not in ("", "NDM")
+    assert any(r["classical"] not in ("", "NDM") for r in _csv_rows(out / "neely_thesis_clmax.csv")
+               if r["item"].startswith("CLmax"))
+    # the column is the report datcom-py writes for the same deck
+    report = tmp_path / "classical.out"
+    assert main([str(out / "neely_classical_deck.dcm"), "-o", str(report)]) == 0
+    printed = {}
+    for case_result in read_report(report).cases:
+        page = next(p for p in case_result.pages if p.kind == "static")
+        for a, c in zip(page.blocks[0].column("ALPHA"), page.blocks[0].column("CL")):
+            printed[a.value] = c.value
+    alphas = np.array(sorted(printed))
+    cls = np.array([printed[a] for a in alphas])
+    from comparisons.experiment import load_experiment
+
+    exp_alpha = load_experiment(case.EXPERIMENT_CL, SHARED)["alpha_deg"]  # the rows' unrounded alphas
+    for a, r in zip(exp_alpha, alpha_rows):
+        assert float(r["classical"]) == pytest.approx(np.interp(a, alphas, cls), abs=5e-4 + 5e-5), r["item"]
+    assert float(clmax_row["classical"]) == pytest.approx(cls[: int(np.argmax(cls)) + 1].max(), abs=5.5e-4)
+    linear = (alphas >= -4.0) & (alphas <= 4.0)
+    slope_rad = np.polyfit(np.radians(alphas[linear]), cls[linear], 1)[0]
+    beta2, ar = 1 - 0.13 ** 2, 8.0
+    tan_half = -(4 / ar) * 0.25 * (1 - 0.4) / (1 + 0.4)
+    polhamus = [2 * np.pi * ar / (2 + np.sqrt(ar**2 * beta2 / k**2 * (1 + tan_half**2 / beta2) + 4))
+                for k in (0.95, 1.10)]
+    assert polhamus[0] <= slope_rad <= polhamus[1]
+
+
+def test_cli_le_radius_still_writes_its_tables(tmp_path, capsys):
+    require_shared(SHARED / "seed")
+    from datcom_py.cli import main
+
+    out = tmp_path / "le"
+    assert main(["validate", "--case", "le-radius", "-o", str(out), "--no-plots"]) == 0
+    assert "Table 0.9" in capsys.readouterr().out
+    for name in ("table0_8.csv", "table0_9.csv", "le_radius_eleven.md", "le_radius_sensitivity.csv"):
+        assert (out / name).stat().st_size > 0, name
+    header = _csv_rows(out / "table0_9.csv")[0]
+    assert "classical (Fortran rule)" in header and "improved (designation)" in header
