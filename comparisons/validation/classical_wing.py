@@ -1,9 +1,10 @@
 """The classical (Digital DATCOM) wing-alone CL(alpha) of a validation wing.
 
-A ``neely_wing.WingCase`` is written as a wing-alone deck and run through
-the one deck boundary (``parsers.dcm.read_deck``) and the engine, so the
-classical column of a validation table is what ``datcom-py`` prints for the
-same wing, not a formula of its own:
+A ``neely_wing.WingCase`` is written as a wing-alone deck (``deck_text``);
+the command (``datcom_py.cli.validate``) runs it through the one deck
+boundary (``parsers.dcm.read_deck``) and the engine, and ``from_results``
+takes the CL column, so the classical column of a validation table is what
+``datcom-py`` prints for the same wing, not a formula of its own:
 
 - $WGPLNF: CHRDR, CHRDTP and SSPN = b/2 of the case (lengths in ft), the
   quarter-chord line unswept (SAVSI = 0 at CHSTAT = 0.25, as the lifting
@@ -78,17 +79,12 @@ def _wrapped(text: str, width: int = 70) -> list[str]:
     return lines + [current]
 
 
-def classical_wing_lift(case) -> ClassicalWing:
-    """Run the deck; the wing-alone static page's CL column of both cases."""
-    from datcom_py.engine import run_deck
+def from_results(case, results, text: str) -> ClassicalWing:
+    """The wing-alone static page's CL column of both cases of ``results``
+    (the engine's run of ``deck_text(case)``, read by the caller at the deck
+    boundary); ``DatcomError`` when a case computed no static page."""
     from datcom_py.errors import DatcomError
-    from parsers.dcm import read_deck
 
-    text = deck_text(case)
-    deck = read_deck(text, file=f"<classical deck: {case.label}>")
-    if deck.errors:
-        raise DatcomError(f"classical deck for {case.label}: " + "; ".join(map(str, deck.errors)))
-    results = run_deck(deck)
     alpha, cl = [], []
     for result in results.cases:
         page = next((p for p in result.pages if p.kind == "static"), None)

@@ -130,16 +130,38 @@ def run(args) -> int:
     if not (shared / "seed").exists():
         print(f"datcom-py validate: reference material not found at {shared} (use --shared)")
         return 2
+    import sys
+
     from comparisons.error_table import ErrorTable
+    from datcom_py.errors import DatcomError
 
     runner = run_neely_wing if args.case == "neely-wing" else run_le_radius
-    tables = runner(Path(args.output), shared, plots=not args.no_plots)
+    try:
+        tables = runner(Path(args.output), shared, plots=not args.no_plots)
+    except (OSError, DatcomError) as exc:
+        print(f"datcom-py validate --case {args.case}: {exc}", file=sys.stderr)
+        return 1
     for table in tables.values():
         if isinstance(table, ErrorTable):  # the runners also return the method results
             print(table.to_text())
     print(f"written to {args.output}")
     return 0
 
+
+
+def classical_wing_lift(case):
+    """The engine's wing-alone CL(alpha) of a ``neely_wing.WingCase``
+    (``comparisons.validation.classical_wing``: the deck and the column)."""
+    from comparisons.validation import classical_wing
+    from datcom_py.engine import run_deck
+    from datcom_py.errors import DatcomError
+    from parsers.dcm import read_deck
+
+    text = classical_wing.deck_text(case)
+    deck = read_deck(text, file=f"<classical deck: {case.label}>")
+    if deck.errors:
+        raise DatcomError(f"classical deck for {case.label}: " + "; ".join(map(str, deck.errors)))
+    return classical_wing.from_results(case, run_deck(deck), text)
 
 
 def improved_wing(case, shared: Path, alpha_deg) -> dict:
@@ -198,7 +220,7 @@ def run_neely_wing(out: Path, shared: Path, plots: bool = True) -> dict:
 
     from comparisons.experiment import load_experiment
     from comparisons.validation import neely_wing as case
-    from comparisons.validation.classical_wing import classical_wing_lift, describe
+    from comparisons.validation.classical_wing import describe
 
     out.mkdir(parents=True, exist_ok=True)
     exp = load_experiment(case.EXPERIMENT_CL, shared)
