@@ -16,6 +16,7 @@ import pytest
 
 from datcom_py.errors import DatcomError
 from datcom_py.methods.improved.lifting_line import (LiftingLineNotConverged, SectionCurve, elliptic_planform,
+                                                     influence_matrix,
                                                      solve_lifting_line, trapezoidal_planform)
 
 RAD = 180 / np.pi
@@ -42,7 +43,7 @@ def test_prandtl_elliptic_wing_lift_slope_exact(aspect_ratio, a0):
     section = SectionCurve.linear(slope_per_deg=a0, zero_lift_angle_deg=-2.0)
     res = solve_lifting_line(wing, [(0.0, section)], np.arange(-4.0, 12.1, 2.0), n_stations=24)
     expected = a0 / (1 + a0 * RAD / (np.pi * aspect_ratio))
-    assert res.lift_slope_per_deg() == pytest.approx(expected, rel=1e-10)
+    assert res.lift_slope_per_deg() == pytest.approx(expected, rel=solve_rtol(wing, a0, 24))
     assert res.lift_coefficient[1] == pytest.approx(0.0, abs=1e-12)  # alpha = -2 deg = alpha_0
     np.testing.assert_allclose(res.induced_drag_coefficient, res.lift_coefficient**2 / (np.pi * aspect_ratio),
                                rtol=1e-9, atol=1e-14)
@@ -56,7 +57,23 @@ def test_prandtl_glauert_on_the_section_slope():
     section = SectionCurve.linear(slope_per_deg=a0, zero_lift_angle_deg=0.0)
     res = solve_lifting_line(wing, [(0.0, section)], [0.0, 4.0], mach=mach, n_stations=16)
     a = a0 / np.sqrt(1 - mach**2)
-    assert res.lift_slope_per_deg() == pytest.approx(a / (1 + a * RAD / (np.pi * 6.0)), rel=1e-10)
+    assert res.lift_slope_per_deg() == pytest.approx(a / (1 + a * RAD / (np.pi * 6.0)),
+                                                     rel=solve_rtol(wing, a, 16))
+
+
+def solve_rtol(wing, slope_per_deg: float, n_stations: int) -> float:
+    """Rounding bound of the lifting line's lift slope. G = W M^-1 D (W the
+    downwash matrix, M the Fourier loading matrix) is formed by a
+    backward-stable LU solve and a product: relative error p(n) eps
+    kappa(M) kappa(W); the linear system (I + a0 G) cl = rhs adds p(n) eps
+    kappa(I + a0 G) (Higham 9.4), the slope's polyfit a few eps more;
+    p(n) = 8 n. Prandtl's formula is exact for the elliptic wing, so the
+    rest is rounding (measured ~1e-13, the bound ~2e-11)."""
+    st, g = influence_matrix(wing, n_stations)
+    system = np.eye(g.shape[0]) + slope_per_deg * RAD * g
+    kappa = (np.linalg.cond(st.loading_matrix) * np.linalg.cond(st.downwash_matrix)
+             + np.linalg.cond(system))
+    return 8 * n_stations * np.finfo(float).eps * (kappa + 10.0)
 
 
 def test_elliptic_wing_nonlinear_sections_uniform_downwash():

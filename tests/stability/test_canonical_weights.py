@@ -21,14 +21,25 @@ def test_schwarz_parameters_of_a_cubic_by_hand():
     V = c (b2 b3 y1^2 + b2 y2^2 + y3^2)); W = -2 b1 c y3^2."""
     a = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-6.0, -11.0, -6.0]])
     b = cw.schwarz_parameters(a)
-    assert np.allclose(b, [6.0, 10.0, 1.0], rtol=1e-12)
+    # b from the eigenvalues 1, 2, 3 (np.poly): each within p(n) eps kappa(V)
+    # ||A|| (Bauer-Fike), the polynomial's coefficients then within that
+    # times sum of |products of roots| <= 11; the Routh ratios add a few eps.
+    eps, n = np.finfo(float).eps, 3
+    kappa_v = np.linalg.cond(np.linalg.eig(a)[1])
+    root_error = 8 * n**2 * eps * kappa_v * np.linalg.norm(a, 2)
+    assert np.allclose(b, [6.0, 10.0, 1.0], rtol=0.0, atol=11 * 3 * root_error)
     t = cw.schwarz_transform(a, b)
-    assert np.allclose(t @ a @ np.linalg.inv(t), cw.schwarz_matrix(b), atol=1e-10)
+    # T A T^-1 = S within the inversion error of T: p(n) eps kappa(T) ||A||
+    tol = 8 * n**2 * eps * np.linalg.cond(t) * np.linalg.norm(a, 2) + 11 * 3 * root_error
+    assert np.allclose(t @ a @ np.linalg.inv(t), cw.schwarz_matrix(b), rtol=0.0, atol=tol)
     verdict, weights, _ = cw.canonical_weights(a, last_weight=2.0)
     assert verdict == wfm.STABLE
     tinv = np.linalg.inv(t)
-    assert np.allclose(tinv.T @ weights.p @ tinv, np.diag([20.0, 20.0, 2.0]), atol=1e-9)
-    assert np.allclose(tinv.T @ weights.form @ tinv, np.diag([0.0, 0.0, -24.0]), atol=1e-9)
+    # back in Schwarz coordinates: P and F were formed with T and are undone
+    # with T^-1, so each entry is exact within p(n) eps kappa(T)^2 |entry|max
+    back = 8 * n**2 * eps * np.linalg.cond(t) ** 2
+    assert np.allclose(tinv.T @ weights.p @ tinv, np.diag([20.0, 20.0, 2.0]), rtol=0.0, atol=back * 20.0)
+    assert np.allclose(tinv.T @ weights.form @ tinv, np.diag([0.0, 0.0, -24.0]), rtol=0.0, atol=back * 24.0)
 
 
 def test_routh_column_of_an_unstable_quartic_by_hand():

@@ -89,7 +89,12 @@ def test_full_pivoting_solver_matches_numpy():
     whose first pivot is zero."""
     a = np.array([[0.0, 2.0, 1.0], [1.0, -1.0, 3.0], [4.0, 0.5, -2.0]])
     b = np.array([1.0, 2.0, 3.0])
-    assert np.allclose(ca.solve_full_pivoting(a, b), np.linalg.solve(a, b), rtol=1e-12)
+    # both eliminations are backward stable: each solution is within
+    # p(n) eps kappa(A) |x| of the exact one (Higham 9.4), p(n) = 8 n
+    x = np.linalg.solve(a, b)
+    bound = 2 * 8 * 3 * np.finfo(float).eps * np.linalg.cond(a) * np.linalg.norm(x)
+    assert np.linalg.norm(ca.solve_full_pivoting(a, b) - x) <= bound
+    assert np.allclose(a @ x, b, rtol=0.0, atol=bound * np.linalg.norm(a, 2))
     with pytest.raises(np.linalg.LinAlgError):
         ca.solve_full_pivoting(np.ones((3, 3)), b)
 

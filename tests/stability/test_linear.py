@@ -100,5 +100,19 @@ def test_lateral_modes_do_not_depend_on_the_axes():
     lat_b = linear.lateral_model(linear.lateral_dimensional(body_coef, case.geometry, body_mass, flight_b),
                                  body_mass, flight_b, axes="body")
     key = lambda z: (round(z.real, 6), z.imag)
-    assert np.allclose(sorted(np.linalg.eigvals(lat_s.a), key=key),
-                       sorted(np.linalg.eigvals(lat_b.a), key=key), rtol=1e-9, atol=1e-12)
+    assert np.all(np.abs(np.array(sorted(np.linalg.eigvals(lat_s.a), key=key))
+                         - np.array(sorted(np.linalg.eigvals(lat_b.a), key=key)))
+                  <= eigenvalue_bound(lat_s.a) + eigenvalue_bound(lat_b.a))
+
+
+def eigenvalue_bound(a: np.ndarray) -> float:
+    """Rounding bound of the computed eigenvalues of A (Bauer-Fike): the QR
+    algorithm is backward stable, the computed eigenvalues are exact for
+    A + E with ||E||_2 <= p(n) eps ||A||_2, and each moves by at most
+    kappa(V) ||E||_2, V the eigenvector matrix; p(n) = 8 n^2 covers the
+    reduction and the QR sweeps of a 4 x 4 (Golub & Van Loan 7.5.6). The
+    models are built in two axis systems, so their entries differ by
+    rounding of the same order (included through ||A|| of each)."""
+    n = a.shape[0]
+    _, v = np.linalg.eig(a)
+    return 8 * n**2 * np.finfo(float).eps * np.linalg.cond(v) * np.linalg.norm(a, 2)

@@ -142,7 +142,9 @@ def test_quadratic_weights_total_is_the_time_derivative_of_the_potential():
     """By the WFM definition W = sum x_k w_k f_k = dV/dt with dV = sum x_k w_k dx_k.
     For the quadratic weights V = x^T P x: check x_k w_k = 2 (P x)_k pointwise,
     and W against a central difference of V along the exact solution
-    x(t) = expm(A t) x0 of the Navion longitudinal model (1e-6 relative)."""
+    x(t) = expm(A t) x0 of the Navion longitudinal model (1e-6 relative: the
+    difference's truncation h^2 |d3V/dt3| / 6 with h = 1e-4 and the fastest
+    root 3.6/s is ~2e-8 of |dV/dt|, its rounding eps |V| / h ~ 1e-12)."""
     from scipy.linalg import expm
 
     case = load(FIXTURES / "stability" / "navion.toml")
@@ -156,7 +158,11 @@ def test_quadratic_weights_total_is_the_time_derivative_of_the_potential():
         v_plus, v_minus = (expm(a * (t + s)) @ x0 for s in (h, -h))
         dv = (v_plus @ weights.p @ v_plus - v_minus @ weights.p @ v_minus) / (2 * h)
         assert weights.total(x, a @ x) == pytest.approx(dv, rel=1e-6)
-        assert weights.total(x, a @ x) == pytest.approx(-(x @ x), rel=1e-9)
+        # W = x^T (A^T P + P A) x = -|x|^2 up to the Lyapunov solve's residual:
+        # Bartels-Stewart is backward stable, ||A^T P + P A + I|| <= p(n) eps
+        # ||A|| ||P|| (Higham 16.2), p(n) = 8 n^2 for the Schur steps of a 4 x 4.
+        bound = 8 * 4**2 * np.finfo(float).eps * np.linalg.norm(a, 2) * np.linalg.norm(weights.p, 2)
+        assert abs(weights.total(x, a @ x) + x @ x) <= bound * (x @ x)
 
 
 @settings(max_examples=200, deadline=None)
