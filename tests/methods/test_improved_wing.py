@@ -134,6 +134,11 @@ def test_sections_without_clmax_give_a_curve_and_no_clmax():
     wing = elliptic_planform(span=10.0, root_chord=4 * 10 / (np.pi * 8))
     res = improved_wing_lift(wing, [(0.0, SectionCurve.linear(slope_per_deg=0.1, zero_lift_angle_deg=-2.0))],
                              np.arange(-4.0, 8.1, 2.0))
-    assert res.lift_slope_per_deg == pytest.approx(0.1 / (1 + 0.1 * RAD / (np.pi * 8)), rel=1e-10)
+    from tests.methods.test_lifting_line import solve_rtol
+
+    # Prandtl's slope is exact for the elliptic wing: the rest is the rounding
+    # of the lifting line's solves (40 stations, the default)
+    assert res.lift_slope_per_deg == pytest.approx(0.1 / (1 + 0.1 * RAD / (np.pi * 8)),
+                                                   rel=solve_rtol(wing, 0.1, 40))
     assert res.zero_lift_angle_deg == pytest.approx(-2.0, abs=1e-10)
     assert np.isnan(res.clmax_first_station)

@@ -31,18 +31,38 @@ def test_fit_recovers_an_exact_ellipse_and_its_vertex_radius(p, q, angle):
     t = np.linspace(2.3, 3.9, 11)  # an arc around the nose vertex, as the airfoil points are
     x, y = ellipse_points(p, q, angle, (p, 0.001), t)
     fit = ellipse_geometry(fit_ellipse(x, y), x, y)
-    assert fit.radius == pytest.approx(q * q / p, rel=1e-8)
-    assert fit.center[0] == pytest.approx(p, rel=1e-8)
-    assert fit.angle_rad == pytest.approx(angle, abs=1e-8)
+    rtol = fit_rtol(x, y, fit.coefficients)
+    assert fit.radius == pytest.approx(q * q / p, rel=rtol)
+    assert fit.center[0] == pytest.approx(p, rel=rtol)
+    assert fit.angle_rad == pytest.approx(angle, abs=rtol)
     coef = fit.coefficients  # the conic vanishes on every input point
-    f = coef[0] * x * x + coef[1] * x * y + coef[2] * y * y + coef[3] * x + coef[4] * y + coef[5]
-    assert np.max(np.abs(f)) <= 1e-9 * np.max(np.abs(coef))
+    terms = np.column_stack([coef[0] * x * x, coef[1] * x * y, coef[2] * y * y, coef[3] * x, coef[4] * y,
+                             np.full_like(x, coef[5])])
+    assert np.all(np.abs(terms.sum(axis=1)) <= rtol * np.abs(terms).sum(axis=1))
+
+
+def fit_rtol(x, y, coef) -> float:
+    """Rounding bound of an exact ellipse fit. The conic is the null vector
+    of the design matrix D = [u^2, uv, v^2, u, v, 1] of the normalised points
+    (``fit_ellipse``), found through the scatter matrix D^T D: relative error
+    p(n) eps (s_1/s_5)^2, s_5 the smallest nonzero singular value (the gap to
+    the null space; squared by the normal equations), p = 8 x 6; the centre
+    and axes then come from the 2 x 2 quadratic form, adding its condition
+    number as a factor (Higham 7.2)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    scale = max(np.ptp(x), np.ptp(y))
+    u, v = (x - x.mean()) / scale, (y - y.mean()) / scale
+    sv = np.linalg.svd(np.column_stack([u * u, u * v, v * v, u, v, np.ones_like(u)]), compute_uv=False)
+    a, b, c = coef[:3]
+    form = np.linalg.cond(np.array([[2 * a, b], [b, 2 * c]]))
+    return 8 * 6 * np.finfo(float).eps * (sv[0] / sv[-2]) ** 2 * form
 
 
 def test_fit_of_a_circle_gives_its_radius():
     t = np.linspace(-1.0, 1.0, 11) + np.pi
     x, y = 0.02 + 0.02 * np.cos(t), 0.02 * np.sin(t)
-    assert ellipse_geometry(fit_ellipse(x, y), x, y).radius == pytest.approx(0.02, rel=1e-9)
+    coef = fit_ellipse(x, y)
+    assert ellipse_geometry(coef, x, y).radius == pytest.approx(0.02, rel=fit_rtol(x, y, coef))
 
 
 def test_too_few_points_is_an_error():
@@ -63,7 +83,8 @@ def test_fit_from_deck_arrays_matches_the_designation_fit():
     fit = le_radius_from_designation("NACA 0012")
     x = fit.x_points[:6]
     arrays = le_radius_from_arrays(x, fit.y_points[:6], np.concatenate([[0.0], fit.y_points[6:]]))
-    assert arrays.radius == pytest.approx(fit.radius, rel=1e-9)
+    # two fits of the same points (in a different order): each within its rounding bound
+    assert arrays.radius == pytest.approx(fit.radius, rel=2 * fit_rtol(fit.x_points, fit.y_points, fit.coefficients))
 
 
 def _table_0_9():

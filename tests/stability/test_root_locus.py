@@ -18,10 +18,15 @@ def test_root_locus_feedback_gain_exact_roots():
     gains = np.linspace(0.0, 4.0, 81)
     roots = modes.root_locus(lambda k: modes.closed_loop(model, [k, 0.0]), gains)
     expected = -1.0 + np.sqrt(-gains + 0j)
+    # at k = 0 the root is double (a 2 x 2 Jordan block): a backward error
+    # ||E|| <= p(n) eps ||A|| moves it by up to sqrt(||E|| ||A||) (Lidskii),
+    # ~1e-7 here; p(n) = 8 n^2 and a factor 2 for the coalescing pair
+    norm_a = max(np.linalg.norm(modes.closed_loop(model, [k, 0.0]), 2) for k in gains)
+    atol = 2 * np.sqrt(8 * 2**2 * np.finfo(float).eps * norm_a) * np.sqrt(norm_a)
     for k, row in enumerate(roots):
         assert np.allclose(sorted(row, key=lambda z: z.imag),
                            sorted([expected[k], expected[k].conjugate()], key=lambda z: z.imag),
-                           atol=1e-6)
+                           rtol=0.0, atol=atol)
     upper = roots[1:, np.argmax(roots[-1].imag)]
     assert np.all(np.diff(upper.imag) > 0.0)  # one branch, not swapped
 
