@@ -43,12 +43,15 @@ def test_prandtl_elliptic_wing_lift_slope_exact(aspect_ratio, a0):
     section = SectionCurve.linear(slope_per_deg=a0, zero_lift_angle_deg=-2.0)
     res = solve_lifting_line(wing, [(0.0, section)], np.arange(-4.0, 12.1, 2.0), n_stations=24)
     expected = a0 / (1 + a0 * RAD / (np.pi * aspect_ratio))
-    assert res.lift_slope_per_deg() == pytest.approx(expected, rel=solve_rtol(wing, a0, 24))
-    assert res.lift_coefficient[1] == pytest.approx(0.0, abs=1e-12)  # alpha = -2 deg = alpha_0
+    rtol = solve_rtol(wing, a0, 24)
+    scale = np.abs(res.lift_coefficient).max()
+    assert res.lift_slope_per_deg() == pytest.approx(expected, rel=rtol)
+    assert res.lift_coefficient[1] == pytest.approx(0.0, abs=rtol * scale)  # alpha = -2 deg = alpha_0
+    # CDi = CL^2 / (pi A): twice CL's relative error
     np.testing.assert_allclose(res.induced_drag_coefficient, res.lift_coefficient**2 / (np.pi * aspect_ratio),
-                               rtol=1e-9, atol=1e-14)
+                               rtol=2 * rtol, atol=2 * rtol * scale**2 / (np.pi * aspect_ratio))
     np.testing.assert_allclose(res.section_cl, res.lift_coefficient[:, None] * np.ones_like(res.section_cl),
-                               atol=1e-10)  # elliptic loading: uniform section cl
+                               rtol=0.0, atol=rtol * scale)  # elliptic loading: uniform section cl
 
 
 def test_prandtl_glauert_on_the_section_slope():
