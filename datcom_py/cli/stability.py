@@ -6,6 +6,10 @@ INPUT is a derivatives TOML file (``stability.io``), or, with ``--mass``, a
 ``.dcm`` deck (run through the engine) or a Digital DATCOM report
 (``datcom.out``, read by ``parsers.out``) whose static and dynamic
 (DAMP) derivative pages give the derivatives (``stability.datcom_results``).
+The results' units (feet from the engine, the deck's DIM from a report) are
+converted to the mass file's ``units`` there, so a deck and its Fortran
+report give the same stability result; the flight condition and reference
+dimensions used are printed with their units.
 Exit 0 on success, 1 on unusable input, 2 when derivatives are missing
 (each named with the deck card or namelist that would provide it).
 """
@@ -37,14 +41,14 @@ def _from_datcom(path: Path, mass_path: Path):
         from parsers.dcm import read_deck
 
         deck = read_deck(path)
-        cards = {c.index: (c.deriv, c.dim) for c in deck.cases}
+        cards = {c.index: (c.deriv, c.dim) for c in deck.cases}  # DERIV; units come with the results
         results = run_deck(deck)
     else:
         from parsers.out import read_report
 
         results = read_report(path)
     taken = datcom_results.take_derivatives(results, mass, cards)
-    notes = taken.notes + (datcom_results.format_taken(taken).strip(),)
+    notes = taken.notes + tuple(datcom_results.format_taken(taken).strip().splitlines())
     return datcom_results.stability_case(taken, mass), notes
 
 

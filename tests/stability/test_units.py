@@ -170,3 +170,18 @@ def test_supplied_derivative_the_results_already_give_is_refused(tmp_path):
     path.write_text(text)
     with pytest.raises(ValueError, match="CLP: the results give it"):
         dr.take_derivatives(from_report(), dr.load_mass(path))
+
+
+def test_toml_input_names_its_units_in_the_printout(tmp_path, capsys):
+    """A derivatives TOML may say which unit set it uses ([flight] units);
+    without it the speed is printed as in the input's own units."""
+    text = (FIXTURES / "stability" / "navion.toml").read_text()
+    assert main(["stability", str(FIXTURES / "stability" / "navion.toml")]) == 0
+    assert "(input units)" in capsys.readouterr().out.splitlines()[0]
+    marked = tmp_path / "navion_ft.toml"
+    marked.write_text(text.replace("[flight]\n", '[flight]\nunits = "ft"\n', 1))
+    assert main(["stability", str(marked)]) == 0
+    assert capsys.readouterr().out.splitlines()[0].endswith(" ft/s")
+    marked.write_text(text.replace("[flight]\n", '[flight]\nunits = "furlong"\n', 1))
+    assert main(["stability", str(marked)]) == 1
+    assert "units must be 'ft' or 'm'" in capsys.readouterr().err
