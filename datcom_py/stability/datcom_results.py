@@ -199,7 +199,7 @@ def select_pages(results: Results, mass: MassInput) -> tuple[CaseResult, Page, P
               PROVIDERS[name]) for name in REQUIRED],
             context=f"no case computed{': ' + errors if errors else ''}")
     if len(found) > 1:
-        choices = ", ".join(f"case {c.index} MACH {_value(s.condition, 'MACH')}" for c, s, _ in found)
+        choices = ", ".join(f"case {c.index} MACH {_value(s.condition, 'MACH'):.3f}" for c, s, _ in found)
         raise ValueError(f"several flight conditions ({choices}): give [flight] case and/or mach")
     return found[0]
 
