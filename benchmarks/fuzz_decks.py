@@ -66,6 +66,7 @@ EXCEPTION_TEXT = re.compile(r"\b([A-Z][A-Za-z0-9_]*(?:Error|Exception)|StopItera
                             re.MULTILINE)
 DECK_ERROR = re.compile(r":\d+:\d+: error\b")
 NON_FINITE = re.compile(r"(?<![A-Za-z])[-+]?(?:nan|inf(?:inity)?)(?![A-Za-z])", re.IGNORECASE)
+ECHO_NOTE = re.compile(r"\s+\*\* (?:ERROR|WARNING) \*\*")  # the input-card echo's flag
 HUGE = re.compile(r"\d\.\d+(?:[Ee][+-]?|[+-])\d{3}\b")
 FAILURES = ("internal", "traceback", "nan-exit-0", "check-passed-run-refused",
             "check-failed-run-ran", "timeout", "crash")
@@ -181,17 +182,19 @@ def raise_sites(deck_path: Path) -> list[dict]:
         return [_exception_record(exc)]
     found = []
     state = flaps.start_run()
-    for case in deck.cases:
-        if not case.runnable:
-            continue
-        try:
-            run_case(case)
-        except DatcomError:
-            continue
-        except FuzzTimeout:
-            raise
-        except Exception as exc:  # noqa: BLE001
-            found.append(dict(_exception_record(exc), case=case.index))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for case in deck.cases:
+            if not case.runnable:
+                continue
+            try:
+                run_case(case)
+            except DatcomError:
+                continue
+            except FuzzTimeout:
+                raise
+            except Exception as exc:  # noqa: BLE001
+                found.append(dict(_exception_record(exc), case=case.index))
     flaps.end_run(state)
     return found
 
@@ -200,7 +203,7 @@ def _printed(report: str, deck_text: str, pattern) -> list[str]:
     """Report lines matching ``pattern``, not counting the echoed input cards."""
     cards = {line.strip() for line in deck_text.splitlines()}
     return [line for line in report.splitlines()
-            if pattern.search(line) and line.strip() not in cards and line[1:].strip() not in cards]
+            if pattern.search(line) and ECHO_NOTE.split(line)[0].strip() not in cards]
 
 
 def evaluate(mutation: dict, timeout: float = 20.0) -> dict:
@@ -349,7 +352,7 @@ def run_many(ids, seed: int, decks, *, jobs: int = 2, timeout: float = 20.0,
             results.append(record)
             slot["done"] += 1
             if progress:
-                progress(len(results))
+                progress(len(results), record)
             give(conn)
         for conn, slot in list(workers.items()):
             if slot["task"] is not None and time.monotonic() - slot["since"] > 2 * timeout + 10:
@@ -376,10 +379,14 @@ def attach_mutations(records, decks) -> None:
 
 def internal_groups(records) -> Counter:
     groups = Counter()
-    for record in records:
-        for item in record.get("internal") or ():
-            groups[f"{item['type']} at {item.get('site') or item.get('message', '')[:60]}"] += 1
+    for record in records:  # a mutation counts once per group
+        groups.update({group_key(item) for item in record.get("internal") or ()})
     return groups
+
+
+def group_key(item: dict) -> str:
+    site = item.get("site")
+    return f"{item['type']} at {site if site and site != '?' else item.get('message', '')[:60]}"
 
 
 def tallies(records) -> dict:
@@ -473,6 +480,10 @@ def main(argv=None) -> int:
     parser.add_argument("--json", type=Path, default=Path("fuzz_failures.json"))
     parser.add_argument("--sample", type=int, default=10,
                         help="mutations also run as a child process, for traceback text")
+    parser.add_argument("--stream", type=Path, default=None,
+                        help="also write each outcome as it comes (JSON lines)")
+    parser.add_argument("--ids-from", type=Path, default=None,
+                        help="re-run only the failures listed in this JSON (same seed)")
     parser.add_argument("--replay", type=int, default=None, help="reproduce one mutation")
     parser.add_argument("--write", type=Path, default=None, help="with --replay: save the deck")
     parser.add_argument("--shared", type=Path, default=SHARED)
@@ -486,11 +497,20 @@ def main(argv=None) -> int:
         return 0
     started = time.perf_counter()
 
-    def progress(done):
+    stream = open(args.stream, "w") if args.stream else None
+
+    def progress(done, record):
+        if stream:
+            stream.write(json.dumps(record, default=str) + "\n")
+            stream.flush()
         if done % 250 == 0:
             print(f"  {done}/{args.n}  {time.perf_counter() - started:.0f} s", file=sys.stderr)
 
-    records = run_many(range(args.n), args.seed, decks, jobs=args.jobs, timeout=args.timeout,
+    ids = range(args.n)
+    if args.ids_from:  # re-run the failures of an earlier run (e.g. after a fix)
+        ids = [r["id"] for r in json.loads(args.ids_from.read_text())["failures"]]
+        args.n = len(ids)
+    records = run_many(ids, args.seed, decks, jobs=args.jobs, timeout=args.timeout,
                        memory_mb=args.memory_mb, recycle=args.recycle, progress=progress)
     attach_mutations(records, decks)
     elapsed = time.perf_counter() - started
@@ -504,7 +524,7 @@ def main(argv=None) -> int:
           f"(id {slowest['id']})")
     if args.sample:
         step = max(1, args.n // args.sample)
-        bad = subprocess_sample(range(0, args.n, step)[:args.sample], args.seed, decks, args.timeout)
+        bad = subprocess_sample(list(ids)[::step][:args.sample], args.seed, decks, args.timeout)
         print(f"child-process sample of {args.sample}: traceback text in {bad or 'none'}")
     args.json.write_text(json.dumps(failures_json(records, args.seed, args.n, contract(), elapsed),
                                     indent=1, default=str))
