@@ -41,6 +41,8 @@ def _ac_at(mach: float, tan_le: float, ar_tan: float, taper: float) -> float:
         ratio = tan_le / math.sqrt(1.0 - mach * mach)
         return _ac_chart("sub1", ratio, ar_tan, taper) if ratio <= 1.0 else _ac_chart("sub2", 1.0 / ratio, ar_tan,
                                                                                         taper)
+    if tan_le == 0.0:  # an unswept leading edge: beta / tan(LE) is infinite,
+        return _ac_chart("sup2", 0.0, ar_tan, taper)  # so the chart of tan(LE) / beta at 0
     ratio = math.sqrt(mach * mach - 1.0) / tan_le
     return _ac_chart("sup1", ratio, ar_tan, taper) if ratio <= 1.0 else _ac_chart("sup2", 1.0 / ratio, ar_tan, taper)
 
