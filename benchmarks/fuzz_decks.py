@@ -153,9 +153,22 @@ def contract() -> str:
     return _CONTRACT[0]
 
 
+def _project_error(name: str) -> bool:
+    """``name`` is one of the project's declared errors (a DeckError, a
+    NoMethod ...), whose text is a message, not an internal exception."""
+    from datcom_py import errors
+    kind = getattr(errors, name, None)
+    return isinstance(kind, type) and issubclass(kind, errors.DatcomError)
+
+
+def python_exceptions(text: str) -> list[re.Match]:
+    """``TypeName: message`` of a Python exception (not a project error) in ``text``."""
+    return [m for m in EXCEPTION_TEXT.finditer(text) if not _project_error(m.group(1))]
+
+
 def run_class(status, stderr: str, kind: str) -> str:
     """How a run ended, the same words for both contracts."""
-    if status == 4 or EXCEPTION_TEXT.search(stderr) or "internal error" in stderr:
+    if status == 4 or python_exceptions(stderr) or "internal error" in stderr:
         return "internal"
     if kind == "new":
         return {0: "computed", 1: "marked", 2: "input", 3: "unreadable"}.get(status, f"status {status}")
@@ -167,7 +180,7 @@ def run_class(status, stderr: str, kind: str) -> str:
 
 
 def internal_messages(stderr: str) -> list[dict]:
-    return [{"type": m.group(1), "message": m.group(2)[:200]} for m in EXCEPTION_TEXT.finditer(stderr)]
+    return [{"type": m.group(1), "message": m.group(2)[:200]} for m in python_exceptions(stderr)]
 
 
 def raise_sites(deck_path: Path) -> list[dict]:
@@ -256,7 +269,7 @@ def _evaluate(mutation: dict) -> dict:
         if cls == "internal" and not run["escaped"]:
             labels.append("internal")
             internal += raise_sites(deck) or internal_messages(run["stderr"])
-        if EXCEPTION_TEXT.search(check["stdout"] + check["stderr"]) and not check["escaped"]:
+        if python_exceptions(check["stdout"] + check["stderr"]) and not check["escaped"]:
             labels.append("internal")
             internal += [dict(m, where="check") for m in internal_messages(check["stderr"] + check["stdout"])]
         check_failed = check["status"] != 0

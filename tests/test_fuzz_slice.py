@@ -19,10 +19,9 @@ from __future__ import annotations
 
 import pytest
 
-from benchmarks.fuzz_decks import corpus, evaluate, make_mutation
+from benchmarks.fuzz_decks import corpus, evaluate, make_mutation, run_class
+from benchmarks.fuzz_mutations import OPERATORS, mutate
 from tests.support import SHARED, require_shared
-
-pytestmark = pytest.mark.shared
 
 SEED, COUNT = 2026, 150
 # decks whose unmutated check + run takes well under 0.3 s, chosen to cover
@@ -52,6 +51,7 @@ def _listing(records) -> str:
                      for r in records)
 
 
+@pytest.mark.shared
 def test_slice_covers_the_outcomes(outcomes):
     """The slice exercises runs that compute and runs that refuse input; a
     slice that only ever computes would test nothing."""
@@ -60,17 +60,57 @@ def test_slice_covers_the_outcomes(outcomes):
     assert {"computed", "input"} <= classes, classes
 
 
+@pytest.mark.shared
 def test_no_python_exception_text(outcomes):
     bad = [r for r in outcomes if {"internal", "traceback"} & set(r["labels"])]
     assert not bad, f"{len(bad)} of {COUNT} mutations end in an internal exception:\n{_listing(bad)}"
 
 
+@pytest.mark.shared
 def test_no_nan_printed_with_exit_0(outcomes):
     bad = [r for r in outcomes if "nan-exit-0" in r["labels"]]
     assert not bad, f"{len(bad)} of {COUNT} reports print NaN/inf with exit 0:\n{_listing(bad)}"
 
 
+@pytest.mark.shared
 def test_check_reports_every_input_run_refuses(outcomes):
     bad = [r for r in outcomes if "check-passed-run-refused" in r["labels"]]
     assert not bad, (f"{len(bad)} of {COUNT} mutations pass check but run refuses them:\n"
                      f"{_listing(bad)}")
+
+
+@pytest.mark.parametrize("status,stderr,kind,expected", [
+    # today's runner: an internal exception is only a case note, exit 1
+    (1, "deck.dcm: case 1 (WING): KeyError: 'YUPPER'", "old", "internal"),
+    (1, "deck.dcm: case 1 (W): ValueError: operands could not be broadcast together", "old", "internal"),
+    (1, "deck.dcm: case 1 (W): configuration VENTRAL FIN is not implemented yet", "old", "marked"),
+    (0, "deck.dcm:3:12: error [A]: unknown variable name FOO (namelist $BODY)", "old", "input"),
+    (1, "deck.dcm: case 2 (B): case aborted by the DATCOM input check: NO FLTCON", "old", "input"),
+    (2, "datcom-py: cannot write out/datcom.out: Permission denied", "old", "unreadable"),
+    # the lead's contract: the status decides; a project error's name is not a bug
+    (4, "deck.dcm: case 1 (WING): internal error", "new", "internal"),
+    (1, "deck.dcm: case 1 (W): NoMethod: no method here", "new", "marked"),
+    (2, "deck.dcm:3:12: error: SSPNE exceeds SSPN", "new", "input"),
+    (3, "deck.dcm: not a deck", "new", "unreadable"),
+    (0, "", "new", "computed"),
+])
+def test_run_class_reads_both_exit_status_contracts(status, stderr, kind, expected):
+    assert run_class(status, stderr, kind) == expected
+
+
+def test_every_mutation_operator_applies_and_is_seeded():
+    """Each operator changes a real deck, and the same seed gives the same
+    mutated text (``--replay`` depends on it)."""
+    import random
+
+    deck = """ $FLTCON NMACH=1.0, MACH(1)=0.6, NALPHA=3.0, ALSCHD(1)=0.0,2.0,4.0,
+   RNNUB(1)=3.0E6$
+ $OPTINS SREF=2.25, CBARR=0.766, BLREF=3.0$
+ $WGPLNF CHRDTP=0.5, SSPNE=1.4, SSPN=1.5, CHRDR=1.0, SAVSI=30.0, TYPE=1.0$
+CASEID WING
+NEXT CASE"""
+    for name in OPERATORS:
+        first = mutate(deck, random.Random(f"7:{name}"), name)
+        again = mutate(deck, random.Random(f"7:{name}"), name)
+        assert first == again, name
+        assert first[0] != deck, name
