@@ -28,7 +28,7 @@ Usage (from the repository root)::
     python benchmarks/fuzz_decks.py --n 2000 --seed 11 --jobs 2 --json fuzz.json
     python benchmarks/fuzz_decks.py --seed 11 --replay 1234 --write deck.dcm
 
-Workers have a per-mutation time limit (``--timeout``) and an address-space
+The tallies and the JSON are ``benchmarks.fuzz_tally``'s. Workers have a per-mutation time limit (``--timeout``) and an address-space
 limit (``--memory-mb`` above their size at start, ``resource.setrlimit``),
 and are replaced every ``--recycle`` mutations to keep memory bounded.
 """
@@ -37,7 +37,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-from collections import Counter
 import io
 import json
 import multiprocessing
@@ -59,6 +58,7 @@ if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
 from benchmarks.fuzz_mutations import mutate  # noqa: E402
+from benchmarks.fuzz_tally import failures_json, print_tallies, tallies  # noqa: E402
 
 SHARED = Path(os.environ.get("DATCOM_SHARED", REPO.parent / "shared"))
 ROOTS = ("oracle", "oracle-gen")
@@ -388,53 +388,6 @@ def attach_mutations(records, decks) -> None:
             record.update({k: m[k] for k in ("deck", "operator", "detail")})
 
 
-# ---------------------------------------------------------------- tallies
-
-def internal_groups(records) -> Counter:
-    groups = Counter()
-    for record in records:  # a mutation counts once per group
-        groups.update({group_key(item) for item in record.get("internal") or ()})
-    return groups
-
-
-def group_key(item: dict) -> str:
-    site = item.get("site")
-    return f"{item['type']} at {site if site and site != '?' else item.get('message', '')[:60]}"
-
-
-def tallies(records) -> dict:
-    out = {"mutations": len(records),
-           "run": Counter(r.get("run_class", "?") for r in records),
-           "check": Counter(str(r.get("check_status")) for r in records),
-           "check x run": Counter(f"check {r.get('check_status')} / run {r.get('run_class')}"
-                                  for r in records),
-           "failures": Counter(label for r in records for label in r.get("labels", ())),
-           "also": Counter(), "internal": internal_groups(records),
-           "operator failures": Counter(r.get("operator") for r in records if r.get("labels"))}
-    for r in records:
-        out["also"]["nan printed (any status)"] += bool(r.get("nan_printed"))
-        out["also"]["huge number printed, exit 0"] += bool(r.get("huge_exit_0"))
-        out["also"]["python warning"] += bool(r.get("warnings"))
-    return {k: (dict(v.most_common()) if isinstance(v, Counter) else v) for k, v in out.items()}
-
-
-def print_tallies(t: dict, file=sys.stdout) -> None:
-    print(f"{t['mutations']} mutations", file=file)
-    for title in ("run", "check", "check x run", "failures", "also", "internal", "operator failures"):
-        rows = t[title]
-        print(f"\n{title}:", file=file)
-        if not rows:
-            print("  (none)", file=file)
-        for key, count in rows.items():
-            print(f"  {count:7d}  {key}", file=file)
-
-
-def failures_json(records, seed, n, kind, elapsed) -> dict:
-    return {"seed": seed, "n": n, "contract": kind, "seconds": round(elapsed, 1),
-            "replay": "python benchmarks/fuzz_decks.py --seed SEED --replay ID",
-            "tallies": tallies(records), "failures": [r for r in records if r.get("labels")]}
-
-
 def subprocess_sample(ids, seed, decks, timeout) -> list[int]:
     """Run a few mutations as a user does (a child ``python -m datcom_py``);
     the ids whose stderr holds a Python traceback."""
@@ -508,8 +461,12 @@ def main(argv=None) -> int:
     if args.replay is not None:
         replay(args.replay, args.seed, decks, args.write)
         return 0
-    started = time.perf_counter()
+    return sweep(args, decks)
 
+
+def sweep(args: argparse.Namespace, decks) -> int:
+    """Run the mutations, print the tallies, write the failures' JSON."""
+    started = time.perf_counter()
     stream = open(args.stream, "w") if args.stream else None
 
     def progress(done, record):
@@ -527,8 +484,7 @@ def main(argv=None) -> int:
                        memory_mb=args.memory_mb, recycle=args.recycle, progress=progress)
     attach_mutations(records, decks)
     elapsed = time.perf_counter() - started
-    t = tallies(records)
-    print_tallies(t)
+    print_tallies(tallies(records))
     peak = max([r.get("rss_mb") or 0 for r in records]
                + [resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024])
     slowest = max(records, key=lambda r: r.get("seconds") or 0)
@@ -543,7 +499,6 @@ def main(argv=None) -> int:
                                     indent=1, default=str))
     print(f"failures written to {args.json}")
     return 0
-
 
 if __name__ == "__main__":
     sys.exit(main())
