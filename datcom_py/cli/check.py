@@ -1,11 +1,20 @@
 """``datcom-py check deck.dcm [--dialect usaf|datcomplus|auto]``: every
-problem of a deck, compiler-style; exit 1 when any is an error."""
+problem of a deck, compiler-style (file:line:column, namelist, variable).
+
+The deck is read and validated by ``parsers.dcm`` exactly as ``run`` reads
+it, so the cases reported as not runnable are the ones ``run`` refuses.
+Exit status: 0 no error (warnings allowed), 2 input errors, 3 not a deck
+(a folder, an empty or binary file, a file that cannot be read, no case).
+"""
 
 from __future__ import annotations
 
 import argparse
 import sys
 from pathlib import Path
+
+INPUT_ERRORS = 2
+NOT_A_DECK = 3
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -16,17 +25,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from parsers.dcm import read_deck
+    from parsers.dcm import NotADeck, read_deck, read_deck_text
 
     try:
-        text = args.deck.read_text(encoding="latin-1")
-    except OSError as exc:
-        print(f"datcom-py check: cannot read {args.deck}: {exc.strerror}", file=sys.stderr)
-        return 2
-    deck = read_deck(text, file=str(args.deck), dialect=args.dialect)
+        deck = read_deck(read_deck_text(args.deck), dialect=args.dialect)
+    except NotADeck as exc:
+        print(exc.render(), file=sys.stderr)
+        return NOT_A_DECK
     problems = sorted(deck.errors + deck.warnings, key=lambda e: (e.line, e.column))
     for problem in problems:
         print(problem.render())
+    if not deck.cases:
+        print(f"{args.deck}: error [not-a-deck]: no case: the deck has no namelist to read",
+              file=sys.stderr)
+        return NOT_A_DECK
     aborts = _case_aborts(deck, args.deck)
     for lines in aborts.values():
         print("\n".join(lines))
@@ -37,7 +49,7 @@ def run(args: argparse.Namespace) -> int:
     if skipped:
         summary += f"; case(s) {', '.join(map(str, skipped))} would not run"
     print(summary)
-    return 1 if errors else 0
+    return INPUT_ERRORS if errors or skipped else 0
 
 
 def _case_aborts(deck, path: Path) -> dict[int, list[str]]:

@@ -67,12 +67,12 @@ def run_deck_file(deck_path: Path, output: Path | None = None, *, methods: str =
     from datcom_py.engine import check_methods, run_deck
     from datcom_py.errors import DatcomError
     from datcom_py.report import format_report
-    from parsers.dcm import read_deck
+    from parsers.dcm import read_deck, read_deck_text
 
     stderr = stderr or sys.stderr
     try:
         check_methods(methods)
-        text = Path(deck_path).read_text(encoding="ascii", errors="replace")
+        text = read_deck_text(deck_path)  # NotADeck (a ValueError) when it is not a deck
     except (OSError, ValueError) as exc:
         print(f"datcom-py: {exc}", file=stderr)
         return 2

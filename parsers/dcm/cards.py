@@ -31,6 +31,7 @@ class Card:
     text: str
     raw: str
     shift: int = 0  # columns removed in front by the dialect (error columns add it)
+    cut: str = ""  # the text past column 80, which is not read (trailing blanks removed)
 
     @property
     def kind(self) -> str:
@@ -43,6 +44,30 @@ class Card:
 
     def column(self, index: int) -> str:
         return self.text[index - 1] if 0 < index <= len(self.text) else " "
+
+
+def cut_note(card: Card, column: int) -> str:
+    """``"; the card was cut at column 80"`` when the item starting at
+    ``column`` of ``card`` runs up to column 80 of a card that goes on past
+    it (so that what is read there is only the first part of the item)."""
+    if not card.cut.strip() or len(card.text) < WIDTH or column < 1:
+        return ""
+    if re.search(r"[ ,=$]", card.text[column - 1:]):
+        return ""
+    return "; the card was cut at column 80"
+
+
+def cut_message(card: Card) -> str:
+    """The warning for text past column 80: what is ignored and, when the
+    cut falls inside a constant or a name, what is read in its place."""
+    message = f"text past column 80 is not read: {card.cut.strip()[:30]!r} ignored"
+    if len(card.text) >= WIDTH and card.text[-1] not in " ,=$":
+        start = max(card.text.rfind(c) for c in " ,=$") + 1
+        read = card.text[start:]
+        rest = re.match(r"[^ ,=$]*", card.cut).group(0)
+        if rest:
+            message += f"; {read + rest!r} is read as {read!r}"
+    return message + " (the Fortran reads columns 1-80 only)"
 
 
 def split_lines(text: str) -> list[str]:
@@ -71,7 +96,7 @@ def make_card(line: int, raw: str, dialect: str) -> Card | None:
         if body.startswith("$") and len(text) - len(body) > 1:  # $ beyond column 2
             shift = len(text) - len(body) - 1
             text = " " + body
-    return Card(line, text[:WIDTH].rstrip(), raw, shift)
+    return Card(line, text[:WIDTH].rstrip(), raw, shift, text[WIDTH:].rstrip())
 
 
 def looks_datcomplus(lines: list[str]) -> bool:

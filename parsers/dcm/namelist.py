@@ -30,7 +30,7 @@ from datcom_py.errors import DeckError
 from datcom_py.model import DeckReal
 from datcom_py.namelists import Variable
 
-from .cards import Card
+from .cards import Card, cut_message, cut_note
 
 _NAME = re.compile(r"[A-Z][A-Z0-9]*")
 _REAL = re.compile(r"^[+-]?(\d+\.\d*|\.\d+|\d+)([ED][+-]?\d+)?$")
@@ -39,6 +39,10 @@ _LOGICAL = {".TRUE.": True, ".FALSE.": False, ".T.": True, ".F.": False}
 _LOGICAL_CHECKED = (".TRUE.", ".FALSE.")  # the forms the Fortran's checker knows
 _NUMBER_START = set("0123456789+-.")
 _CONSTANT = re.compile(r"[^,$]*")  # a constant runs to the next comma or $
+_DIGITS = re.compile(r"[0-9]+")
+REAL4_MAX = 3.4028235e38  # the largest REAL*4: the Fortran reads every real as one
+REAL4_TINY = 1.1754944e-38  # the smallest normal REAL*4
+_MAX_COUNT = 10 ** 9  # a repeat count or index beyond any array: read no further
 
 
 @dataclass
@@ -50,27 +54,38 @@ class BlockReader:
     file: str
     errors: list[DeckError]
     values: dict[str, dict[int, object]] = field(default_factory=dict)
+    # where each element was given: (line, column, card as written)
+    where: dict[str, dict[int, tuple[int, int, str]]] = field(default_factory=dict)
     ended: bool = False
     fatal: bool = False
     _var: Variable | None = None
     _next: int = 0  # next 0-based element of _var to fill
     _known: bool = True
     _listing: bool = False  # a variable's value list is open
+    _excess: bool = False  # "more values than it holds" said for this list
 
     # ------------------------------------------------------------ helpers
     def _error(self, card: Card, col: int, code: str, message: str,
                variable: str | None = None, suggestion: str | None = None,
                fatal: bool = True, severity: str = "error") -> None:
         self.errors.append(DeckError(
-            message, file=self.file, line=card.line, column=col + card.shift,
-            namelist=self.name, variable=variable, code=code, card=card.raw,
-            severity=severity, suggestion=suggestion))
+            message + cut_note(card, col), file=self.file, line=card.line,
+            column=col + card.shift, namelist=self.name, variable=variable, code=code,
+            card=card.raw, severity=severity, suggestion=suggestion))
         if fatal and severity == "error":
             self.fatal = True
 
     # --------------------------------------------------------------- feed
     def feed(self, card: Card, start: int) -> None:
-        """Read ``card.text`` from 0-based column ``start``."""
+        """Read ``card.text`` from 0-based column ``start``; text past
+        column 80 is not read (a warning says what it was)."""
+        self._feed(card, start)
+        if card.cut.strip():
+            variable = self._var.name if self._var is not None else None
+            self._error(card, 81, "column-80", cut_message(card), variable=variable,
+                        severity="warning")
+
+    def _feed(self, card: Card, start: int) -> None:
         text = card.text
         pos = start
         while True:
@@ -105,12 +120,12 @@ class BlockReader:
         if pos < len(text) and text[pos] == "(":
             close = text.find(")", pos)
             digits = text[pos + 1:close].strip() if close > 0 else ""
-            if close < 0 or not digits.isdigit() or int(digits) < 1:
+            if close < 0 or not _DIGITS.fullmatch(digits) or _bounded_int(digits) < 1:
                 self._error(card, pos + 1, "F", "invalid array element designation",
                             variable=name)
                 pos = close + 1 if close > 0 else len(text)
             else:
-                index = int(digits)
+                index = _bounded_int(digits)
                 pos = close + 1
         var = self.table.get(name)
         if var is not None and var.alias_of:
@@ -132,6 +147,7 @@ class BlockReader:
         self._var = var
         self._known = var is not None
         self._listing = True
+        self._excess = False
         self._next = (index or 1) - 1 if var is None or var.is_array else 0
         return self._read_values(card, pos, after_equal=True)
 
@@ -169,19 +185,22 @@ class BlockReader:
             return
         value = self._convert(card, pos, text, var)
         if value is None or not self._known or var is None:
-            self._next += count
+            self._next = min(self._next + count, _MAX_COUNT)
             return
-        for _ in range(count):
-            if var.size == 1 and self._next >= 1:
-                self._error(card, pos + 1, "D",
-                            f"{name} is not an array but has several values",
-                            variable=name)
-            elif self._next >= var.size:
-                self._error(card, pos + 1, "E",
-                            f"more values than {name}({var.size}) holds", variable=name)
-            else:
-                self.values.setdefault(name, {})[self._next] = value
-            self._next += 1
+        # the elements that fit are stored; the excess is reported once, so
+        # that a huge repeat count costs neither memory nor time
+        if var.size == 1 and self._next + count > 1:
+            self._error(card, pos + 1, "D", f"{name} is not an array but has several values",
+                        variable=name)
+        elif self._next + count > var.size and not self._excess:
+            self._excess = True  # once for the list: the rest adds nothing
+            extra = f" ({count} values from element {self._next + 1})" if count > 1 else ""
+            self._error(card, pos + 1, "E", f"more values than {name}({var.size}) holds{extra}",
+                        variable=name)
+        for index in range(self._next, min(self._next + count, var.size)):
+            self.values.setdefault(name, {})[index] = value
+            self.where.setdefault(name, {})[index] = (card.line, pos + 1 + card.shift, card.raw)
+        self._next = min(self._next + count, _MAX_COUNT)
 
     def _convert(self, card: Card, pos: int, text: str, var: Variable | None):
         name = var.name if var else None
@@ -205,9 +224,23 @@ class BlockReader:
                         f"real constant {text} has no decimal point", variable=name,
                         fatal=False)
         value = float(text.replace("D", "E"))
+        if not abs(value) <= REAL4_MAX:
+            self._error(card, pos + 1, "F", f"{text} overflows: the Fortran reads reals "
+                        f"as REAL*4, whose largest value is {REAL4_MAX:.7g}", variable=name)
+            return None
+        if 0.0 <= abs(value) < REAL4_TINY and _nonzero_digits(text):
+            self._error(card, pos + 1, "F", f"{text} underflows: it is read as 0 (the smallest "
+                        f"REAL*4 is {REAL4_TINY:.7g})", variable=name, severity="warning")
+            value, text = 0.0, "0.0"
         if var is not None and var.type == "int" and value.is_integer():
             return int(value)
         return DeckReal(value, text)  # the text too: the Fortran converts characters (TODEC)
+
+
+def _nonzero_digits(text: str) -> bool:
+    """A real constant whose mantissa is not zero."""
+    mantissa = re.split("[ED]", text)[0]
+    return any(c in "123456789" for c in mantissa)
 
 
 _BLANKS = re.compile(r" *")
@@ -230,10 +263,16 @@ def _after_values(text: str, pos: int) -> int:
     return pos + 1 if pos < len(text) and text[pos] == "," else pos
 
 
+def _bounded_int(digits: str) -> int:
+    """The value of a string of digits, at most ``_MAX_COUNT``."""
+    digits = digits.lstrip("0") or "0"
+    return _MAX_COUNT if len(digits) > 10 else min(int(digits), _MAX_COUNT)
+
+
 def _split_repeat(token: str) -> tuple[int | None, str]:
     if "*" not in token:
         return 1, token
     count, _, rest = token.partition("*")
-    if not count.strip().isdigit() or int(count) < 1:
+    if not _DIGITS.fullmatch(count.strip()) or _bounded_int(count.strip()) < 1:
         return None, rest
-    return int(count), rest.strip()
+    return _bounded_int(count.strip()), rest.strip()

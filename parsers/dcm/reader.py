@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from os import PathLike
 from pathlib import Path
 from types import MappingProxyType
@@ -24,9 +24,11 @@ from datcom_py.errors import DeckError
 from datcom_py.model import Case, Deck, SectionCard, SourceRef
 from datcom_py.namelists import namelist_table
 
-from .cards import (Card, classify_control, looks_datcomplus, make_card, parse_section_card,
-                    split_lines)
+from .cards import (Card, classify_control, cut_message, looks_datcomplus, make_card,
+                    parse_section_card, split_lines)
 from .namelist import BlockReader
+from .source import DeckText, decode_deck, read_deck_text
+from .validate import validate_case
 
 DIALECTS = ("usaf", "datcomplus", "auto")
 _NAMELIST_HEAD = re.compile(r" \$([A-Z0-9]*)")
@@ -37,6 +39,8 @@ class _CaseState:
     """What one case has read so far (deck units, sparse arrays)."""
 
     data: dict[str, dict[str, dict[int, object]]] = field(default_factory=dict)
+    # where each element was given: where[namelist][variable][index] = (line, column, card)
+    where: dict[str, dict[str, dict[int, tuple]]] = field(default_factory=dict)
     sections: list[SectionCard] = field(default_factory=list)
     cards: list[str] = field(default_factory=list)
     controls: dict[str, object] = field(default_factory=dict)
@@ -50,12 +54,17 @@ class _CaseState:
     def carried(self) -> "_CaseState":
         """The state a case following a ``SAVE`` case starts from."""
         data = {nl: {v: dict(ix) for v, ix in block.items()} for nl, block in self.data.items()}
-        return _CaseState(data=data, sections=list(self.sections))
+        where = {nl: {v: dict(ix) for v, ix in block.items()} for nl, block in self.where.items()}
+        return _CaseState(data=data, where=where, sections=list(self.sections))
 
-    def merge(self, name: str, values: dict[str, dict[int, object]]) -> None:
+    def merge(self, name: str, values: dict[str, dict[int, object]],
+              where: dict[str, dict[int, tuple]]) -> None:
         block = self.data.setdefault(name, {})
         for var, elements in values.items():
             block.setdefault(var, {}).update(elements)
+        places = self.where.setdefault(name, {})
+        for var, elements in where.items():
+            places.setdefault(var, {}).update(elements)
 
     def add_section(self, section: SectionCard) -> None:
         self.sections = [s for s in self.sections if s.component != section.component]
@@ -75,6 +84,7 @@ class _Reader:
         self.dim = "FT"
         self.deriv = "DEG"
         self.last_line = 0
+        self.told: set[tuple[int, int, str]] = set()  # case checks already reported
 
     # ----------------------------------------------------------- problems
     def problem(self, card: Card, message: str, code: str, column: int = 1,
@@ -94,6 +104,10 @@ class _Reader:
             if card.text.strip():
                 self.state.content = True
             kind = card.kind
+            if card.cut.strip() and (kind == "control" or (
+                    kind == "continuation" and self.block is None and not self.skipping)):
+                self.problem(card, cut_message(card), "column-80", column=81 + card.shift,
+                             severity="warning")
             if kind == "control":
                 following = cards[i + 1] if i + 1 < len(cards) else None
                 self.control(card, blank_next=following is not None and not following.text.strip())
@@ -109,7 +123,7 @@ class _Reader:
         if self.block is not None:
             if self.block.fatal:
                 self.state.runnable = False
-            self.state.merge(self.block.name, self.block.values)
+            self.state.merge(self.block.name, self.block.values, self.block.where)
         self.block = None
         self.skipping = False
 
@@ -228,7 +242,7 @@ class _Reader:
             namelists[name] = MappingProxyType(
                 {var: _value(table[var], elements, self.dim) for var, elements in block.items()})
         c = st.controls
-        return Case(
+        case = Case(
             index=index, caseid=str(c.get("caseid", "")),
             namelists=MappingProxyType(namelists), sections=tuple(st.sections),
             save=bool(c.get("save")), dump=tuple(st.dump), damp=bool(c.get("damp")),
@@ -238,6 +252,13 @@ class _Reader:
             cards=tuple(st.cards), runnable=st.runnable,
             source=SourceRef(self.file, st.first_line, 1),
             print_extrap=bool(c.get("print_extrap")))
+        found = validate_case(case, st.where, self.file)
+        # a case continuing a SAVE case meets the same values again: say it once
+        self.problems.extend(p for p in found if (p.line, p.column, p.message) not in self.told)
+        self.told.update((p.line, p.column, p.message) for p in found)
+        if any(p.severity == "error" for p in found):
+            case = replace(case, runnable=False)
+        return case
 
 
 def _value(var, elements: dict[int, object], dim: str):
@@ -269,15 +290,18 @@ def _is_path(source) -> bool:
         return False
 
 
-def _load(source, file: str | None) -> tuple[str, str]:
-    """The deck text and its name; a path is read as Latin-1 (legacy decks
-    are 8-bit text), deck text is used as given."""
+def _load(source, file: str | None) -> DeckText:
+    """The deck text, its name and the problems of reading its bytes: a
+    path is read by ``read_deck_text`` and bytes by ``decode_deck`` (Latin-1,
+    see ``parsers.dcm.source``); deck text is used as given."""
+    if isinstance(source, DeckText):
+        return DeckText(source.text, file or source.file, source.problems)
     if _is_path(source):
-        path = Path(source)
-        return path.read_text(encoding="latin-1"), file or str(path)
+        loaded = read_deck_text(source)
+        return DeckText(loaded.text, file or loaded.file, loaded.problems)
     if isinstance(source, bytes):
-        return source.decode("latin-1"), file or "<deck>"
-    return str(source), file or "<deck>"
+        return decode_deck(source, file or "<deck>")
+    return DeckText(str(source), file or "<deck>")
 
 
 def resolve_dialect(lines: list[str], dialect: str) -> str:
@@ -289,14 +313,19 @@ def resolve_dialect(lines: list[str], dialect: str) -> str:
 
 
 def read_deck(source, *, file: str | None = None, dialect: str = "auto") -> Deck:
-    """Read a deck (a path or the deck text). Deck problems never raise:
-    they are collected as :class:`DeckError` in ``deck.errors`` (severity
-    ``error``) and ``deck.warnings``; ``deck.dialect`` is the dialect used."""
-    text, name = _load(source, file)
-    lines = split_lines(text)
+    """Read a deck (a path, its bytes, a ``DeckText`` or the deck text).
+    Deck problems never raise: they are collected as :class:`DeckError` in
+    ``deck.errors`` (severity ``error``) and ``deck.warnings``, and a case
+    with an error is not runnable; ``deck.dialect`` is the dialect used.
+    A file or bytes that are not a deck at all (empty, binary, a folder)
+    raise :class:`parsers.dcm.source.NotADeck`."""
+    loaded = _load(source, file)
+    name = loaded.file
+    lines = split_lines(loaded.text)
     used = resolve_dialect(lines, dialect)
     cards = [c for c in (make_card(i + 1, ln, used) for i, ln in enumerate(lines)) if c]
     reader = _Reader(name, used)
+    reader.problems.extend(replace(p, file=name) for p in loaded.problems)
     reader.read(cards)
     errors = tuple(p for p in reader.problems if p.severity == "error")
     warnings = tuple(p for p in reader.problems if p.severity != "error")

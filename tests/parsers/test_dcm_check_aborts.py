@@ -44,12 +44,12 @@ def test_check_reports_the_fortran_aborts(folder, capsys):
            for line in out.splitlines() if "would be aborted by DATCOM: " in line]
     assert got == expected
     if expected:
-        assert status == 1
+        assert status == 2
 
 
 def test_check_names_the_missing_flight_conditions(capsys):
     deck = require_shared(ORACLE / "jentron__wing01") / "input.dcm"
-    assert main(["check", str(deck), "--dialect", "usaf"]) == 1
+    assert main(["check", str(deck), "--dialect", "usaf"]) == 2
     out = capsys.readouterr().out
     assert f"{deck}:1:1: error: case 1 would be aborted by DATCOM: " \
            "ERROR-FLIGHT CONDITIONS NOT PRESENT-MISSING NAME*FLTCON*" in out

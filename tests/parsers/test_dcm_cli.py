@@ -11,9 +11,9 @@ from datcom_py.cli import main
 from tests.support import ORACLE, require_shared
 
 
-def test_check_prints_each_error_compiler_style_and_exits_1(capsys):
+def test_check_prints_each_error_compiler_style_and_exits_2(capsys):
     deck = require_shared(ORACLE) / "lkampoli__ex4" / "input.dcm"
-    assert main(["check", str(deck), "--dialect", "usaf"]) == 1
+    assert main(["check", str(deck), "--dialect", "usaf"]) == 2
     out = capsys.readouterr().out
     assert f"{deck}:17:26: error [F]:" in out
     assert "           7.21,  4.72,  1.84 , 0.0," in out
@@ -23,14 +23,18 @@ def test_check_prints_each_error_compiler_style_and_exits_1(capsys):
 def test_check_of_a_clean_deck_exits_0_and_names_the_dialect(capsys):
     deck = require_shared(ORACLE) / "lkampoli__ex1" / "input.dcm"
     assert main(["check", str(deck)]) == 0
-    assert "dialect usaf; 4 case(s); 0 error(s), 0 warning(s)" in capsys.readouterr().out
+    # one warning: NALPHA = 11 with ten angles (the Fortran computes the
+    # eleventh at 1E-30 deg and prints NDM there), said once for the four cases
+    out = capsys.readouterr().out
+    assert "dialect usaf; 4 case(s); 0 error(s), 1 warning(s)" in out
+    assert f"{deck}:1:46: warning [count]: NALPHA = 11 but ALSCHD gives 10 value(s)" in out
 
 
 def test_check_dialects_on_a_comment_card_deck(tmp_path, capsys):
     deck = tmp_path / "c.dcm"
     deck.write_text("* comment card\n $OPTINS SREF=1.0$\n $FLTCON NMACH=1.0, MACH(1)=0.2$\n"
                     " $SYNTHS XCG=0.0$\n")
-    assert main(["check", str(deck), "--dialect", "usaf"]) == 1
+    assert main(["check", str(deck), "--dialect", "usaf"]) == 2
     out = capsys.readouterr().out
     assert "2:1" not in out and f"{deck}:1:1: error [control-card]" in out
     assert "case(s) 1 would not run" in out
@@ -40,12 +44,12 @@ def test_check_dialects_on_a_comment_card_deck(tmp_path, capsys):
 
 def test_check_warnings_alone_exit_0(tmp_path, capsys):
     deck = tmp_path / "w.dcm"
-    deck.write_text(" $OPTINS SREF=1.0$\n\n $BODY X(1)=0.0$\n $FLTCON NMACH=1.0, MACH(1)=0.2$\n"
+    deck.write_text(" $OPTINS SREF=1.0$\n\n $BODY NX=2.0, X(1)=0.0,1.0, R(1)=0.0,0.5$\n $FLTCON NMACH=1.0, MACH(1)=0.2$\n"
                     " $SYNTHS XCG=0.0$\n")
     assert main(["check", str(deck)]) == 0
     assert f"{deck}:2:1: warning [blank-card]" in capsys.readouterr().out
 
 
-def test_check_of_a_missing_file_exits_2(tmp_path, capsys):
-    assert main(["check", str(tmp_path / "none.dcm")]) == 2
-    assert "cannot read" in capsys.readouterr().err
+def test_check_of_a_missing_file_exits_3(tmp_path, capsys):
+    assert main(["check", str(tmp_path / "none.dcm")]) == 3
+    assert "cannot be read" in capsys.readouterr().err

@@ -9,6 +9,13 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+from parsers.dcm.validate import CODES
+
+# not on the Fortran's CONERR page: our case checks (parsers.dcm.validate),
+# text past column 80 (the Fortran reads 80 columns and says nothing) and
+# the bytes of the file
+NOT_CONERR = CODES | {"column-80", "encoding"}
+
 _COUNTS = re.compile(r"\*\* ERROR \*\*" + "".join(rf"\s*(\d+)\*{c}" for c in "ABCDEF"))
 _HEADER = "INPUT DATA CARDS"
 _END = "THE FOLLOWING IS A LIST OF ALL INPUT CARDS FOR THIS CASE"
@@ -72,6 +79,8 @@ def our_verdict(deck) -> dict[int, set[str]]:
         if problem.code == "termination" and "added before" not in problem.message:
             continue
         if problem.code == "section-ignored":  # the Fortran ignores the card silently
+            continue
+        if problem.code in NOT_CONERR:  # the case checks and card-level notes of ours
             continue
         verdict.setdefault(problem.line, set()).add(code)
     return verdict

@@ -15,6 +15,7 @@ import pytest
 
 from datcom_py.errors import DeckError
 from parsers.dcm import check_deck, read_deck
+from parsers.dcm.validate import CODES
 
 FLT = " $FLTCON NMACH=1.0,MACH(1)=0.6,NALPHA=3.0,ALSCHD(1)=0.0,2.0,4.0$"
 
@@ -26,7 +27,9 @@ def one(text: str, **kw):
 
 
 def codes(deck) -> list[str]:
-    return [e.code for e in deck.errors]
+    """The reader's own error codes (the case checks of parsers.dcm.validate
+    left out: these decks are fragments, not whole cases)."""
+    return [e.code for e in deck.errors if e.code not in CODES]
 
 
 # ------------------------------------------------------------------ values
@@ -185,8 +188,8 @@ def test_usaf_namelist_in_column_1_is_an_error():
 
 
 def test_usaf_space_before_comma_is_flagged_but_the_case_runs():
-    deck, case = one(" $BODY X(1)=1.0 ,2.0$\n", dialect="usaf")
-    assert codes(deck) == ["F"] and case.runnable
+    deck, case = one(" $BODY NX=2.0, X(1)=1.0 ,2.0, R(1)=0.0,0.5$\n", dialect="usaf")
+    assert [e.code for e in deck.errors] == ["F"] and case.runnable
     assert case.get("BODY", "X") == (1.0, 2.0)
 
 
@@ -215,7 +218,7 @@ def test_missing_termination_is_added_as_the_fortran_does():
 ])
 def test_input_check_classes_a_to_f(card, code, column):
     deck, case = one(card + "\n")
-    (error,) = deck.errors
+    (error,) = [e for e in deck.errors if e.code not in CODES]
     assert (error.code, error.line, error.column) == (code, 1, column)
     assert error.namelist in ("OPTINS", "BODY") and error.card == card
     assert not case.runnable  # the Fortran's namelist reader stops on these
@@ -274,7 +277,7 @@ def test_text_after_the_closing_dollar_is_flagged_as_ignored():
 
 
 def test_unterminated_namelist_at_next_case_and_at_the_end_warns():
-    deck = read_deck(" $OPTINS SREF=1.0,\nNEXT CASE\n $BODY X(1)=1.0,\n")
+    deck = read_deck(" $OPTINS SREF=1.0,\nNEXT CASE\n $BODY NX=2.0, X(1)=0.0,1.0, R(1)=0.0,0.5,\n")
     assert [(w.code, w.line) for w in deck.warnings] == [("termination", 2),
                                                           ("termination", 3)]
     assert deck.errors == () and [c.runnable for c in deck.cases] == [True, True]

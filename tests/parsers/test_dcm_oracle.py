@@ -17,6 +17,7 @@ import pytest
 
 from datcom_py.namelists import namelist_table
 from parsers.dcm import read_deck
+from parsers.dcm.validate import CODES
 from tests.parsers.test_dcm_fortran_echo import (case_card_lists, case_dimensions, cases_not_run,
                                         echo_lines, fortran_verdict, our_verdict)
 from tests.support import ORACLE, ORACLE_GEN, oracle_cases, require_shared
@@ -118,7 +119,9 @@ def test_clean_decks_give_no_errors(case_dir):
     assert deck.errors == ()
     assert all(c.runnable for c in deck.cases)
     # a NACA card before a blank card: the Fortran ignores it without a mark
-    codes = {w.code for w in deck.warnings} - {"section-ignored"}
+    # the case checks' warnings are ours (where the Fortran computes anyway:
+    # lkampoli__ex1 NALPHA=11 with ten angles, do328jet SPANFO beyond SSPN)
+    codes = {w.code for w in deck.warnings} - {"section-ignored"} - CODES
     if STATUS.get(case_dir.name) == "CLEAN_BLANKCARD_WARN":  # the Fortran warns, runs
         assert codes == {"blank-card"}
     else:

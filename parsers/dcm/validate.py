@@ -1,0 +1,392 @@
+"""What a case's values must be for DATCOM's methods to take them: the
+checks the reader makes on each case once its namelists are read, so that
+``check`` and ``run`` refuse the same cases.
+
+Every problem is located at the card and column where the value was given
+(or where its partner was, when the value is missing). Severity follows the
+Fortran: where it computes anyway and our engine gives finite numbers, the
+problem is a warning and the case runs as there; where a method would
+divide by zero, take the root of a negative number or overflow (the Fortran
+prints NaN, garbage or stops), it is an error and the case is not run.
+
+The limits are the Fortran's array sizes (lkampoli/DATCOM
+``DIGITAL/datcom.f``, the namelist tables of ``datcom_py.namelists``):
+NMACH, NALT, NALPHA and the body's NX at most 20, NPTS (airfoil points) at
+most 50, NDELTA at most 9, NGH, HNDLTA and NT at most 10.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Iterator
+
+from datcom_py.errors import DeckError
+from datcom_py.namelists import namelist_table
+
+CODES = frozenset({"value", "count", "limit", "missing"})  # the codes of these checks
+UNUSED = 1.0e-30  # the Fortran's "no value" marker
+LENGTH_MAX = 1.8e19  # a length whose square (an area) still fits a REAL*4
+PLANFORMS = ("WGPLNF", "HTPLNF", "VTPLNF", "VFPLNF")
+SECTIONS = {"WGSCHR": "W", "HTSCHR": "H", "VTSCHR": "V", "VFSCHR": "F"}
+# count variable -> (its limit, the arrays it counts, what one element is)
+COUNTS = {
+    "FLTCON": {"NALPHA": (20, ("ALSCHD",), "angles of attack"),
+               "NMACH": (20, ("MACH", "VINF"), "Mach numbers"),
+               "NALT": (20, ("ALT", "PINF"), "altitudes")},
+    "BODY": {"NX": (20, ("X",), "body stations")},
+    "SYMFLP": {"NDELTA": (9, ("DELTA",), "deflections")},
+    "ASYFLP": {"NDELTA": (9, ("DELTAL", "DELTAR", "DELTAD", "DELTAS", "XSOC"),
+                          "deflections")},
+    "GRNDEF": {"NGH": (10, ("GRDHT",), "ground heights")},
+    "HYPEFF": {"HNDLTA": (10, ("HDELTA",), "flap deflections")},
+    "TRNJET": {"NT": (10, ("TIME",), "time values")},
+}
+# arrays whose missing elements the Fortran fills with its "unused" value
+# and computes with (shared/oracle/lkampoli__ex1: NALPHA = 11, ten angles)
+PADDED = {"ALSCHD": " (the Fortran takes each missing angle as 1E-30 deg and prints NDM "
+                    "on its row)",
+          "ALT": " (the Fortran takes each missing altitude as 0)"}
+for _name in SECTIONS:
+    COUNTS[_name] = {"NPTS": (50, ("XCORD",), "section points")}
+
+
+class _Case:
+    """One case's values and where they were given."""
+
+    def __init__(self, case, where, file: str) -> None:
+        self.case = case
+        self.where = where
+        self.file = file
+        self.found: list[DeckError] = []
+
+    def value(self, namelist: str, name: str):
+        """A scalar as a float (``None`` when not given)."""
+        value = self.case.get(namelist, name)
+        if value is None or isinstance(value, bool):
+            return None
+        if isinstance(value, tuple):
+            value = value[0] if value else math.nan
+        value = float(value)
+        return None if math.isnan(value) else value
+
+    def elements(self, namelist: str, name: str) -> dict[int, float]:
+        """The elements given of an array, 0-based index -> value."""
+        value = self.case.get(namelist, name)
+        if value is None or isinstance(value, bool):
+            return {}
+        seq = value if isinstance(value, tuple) else (value,)
+        return {i: float(v) for i, v in enumerate(seq) if not math.isnan(float(v))}
+
+    def add(self, message: str, namelist: str, name: str | None, index: int | None = None,
+            code: str = "value", severity: str = "error") -> None:
+        line, column, card = self._position(namelist, name, index)
+        self.found.append(DeckError(message, file=self.file, line=line, column=column,
+                                    namelist=namelist, variable=name, code=code, card=card,
+                                    severity=severity))
+
+    def _position(self, namelist: str, name: str | None, index: int | None):
+        places = self.where.get(namelist, {}).get(name or "", {})
+        if places:
+            place = places.get(index) if index is not None else None
+            return place or places[min(places)]
+        for places in self.where.get(namelist, {}).values():  # the namelist's first value
+            first = min(places.values())
+            return first
+        source = self.case.source
+        return (source.line if source and source.line else 1), 1, ""
+
+
+def validate_case(case, where, file: str) -> list[DeckError]:
+    """Every problem of ``case`` (a ``model.Case``) that the namelist reader
+    cannot see: counts, limits, values out of a method's domain, missing
+    partners. ``where[namelist][variable][index]`` = (line, column, card)."""
+    check = _Case(case, where, file)
+    _magnitudes(check)
+    for namelist, counts in COUNTS.items():
+        if case.has(namelist):
+            for name, spec in counts.items():
+                _count(check, namelist, name, *spec)
+    if case.has("FLTCON"):
+        _flight(check)
+    if case.has("OPTINS"):
+        for name, what in (("SREF", "reference area"), ("CBARR", "reference length"),
+                           ("BLREF", "reference span")):
+            _positive(check, "OPTINS", name, what)
+    for namelist in PLANFORMS:
+        if case.has(namelist):
+            _planform(check, namelist)
+    if case.has("BODY"):
+        _body(check)
+    for namelist in SECTIONS:
+        if case.has(namelist):
+            _coordinates(check, namelist)
+    for namelist in ("SYMFLP", "ASYFLP"):
+        if case.has(namelist):
+            _flap(check, namelist)
+    _transonic_section(check)
+    return check.found
+
+
+def _magnitudes(check: _Case) -> None:
+    """Lengths so large that the areas formed from them overflow a REAL*4
+    (the Fortran prints garbage, our engine overflows): SSPN = 1E30."""
+    for namelist in check.case.namelists:
+        table = namelist_table(namelist) or {}
+        for name, variable in table.items():
+            if variable.unit != "length" or variable.alias_of:
+                continue
+            for index, value in sorted(check.elements(namelist, name).items()):
+                if abs(value) > LENGTH_MAX:
+                    label = f"{name}({index + 1})" if variable.is_array else name
+                    check.add(f"{label} = {value:.3g} ft: an area formed from a length this "
+                              f"large overflows the Fortran's REAL*4 (lengths up to "
+                              f"{LENGTH_MAX:.2g} ft)", namelist, name, index)
+                    break
+
+
+# ----------------------------------------------------------------- counts
+
+
+def _count(check: _Case, namelist: str, name: str, limit: int, arrays: tuple[str, ...],
+           what: str) -> None:
+    value = check.value(namelist, name)
+    if value is None:
+        return
+    count = int(value + 0.5)
+    if count > limit:
+        check.add(f"{name} = {count}: DATCOM holds at most {limit} {what}", namelist, name,
+                  code="limit")
+        return
+    if count < 1:
+        check.add(f"{name} = {_show(value)}: at least one of the {what} is needed",
+                  namelist, name, code="count")
+        return
+    given = [a for a in arrays if check.elements(namelist, a)]
+    if not given:
+        return  # which arrays are needed depends on the rest (checked there)
+    array = given[0]
+    elements = check.elements(namelist, array)
+    missing = [i for i in range(count) if i not in elements]
+    if missing:
+        have = len([i for i in elements if i < count])
+        message = (f"{name} = {count} but {array} gives {have} value(s): "
+                   f"{array}({missing[0] + 1}) is not given")
+        if array in PADDED:  # the Fortran computes with its "unused" value there
+            check.add(message + PADDED[array], namelist, name, code="count", severity="warning")
+        else:
+            check.add(message, namelist, name, code="count")
+    # values beyond the count are not used: common with SAVE (a case keeps
+    # the MACH list of the one before and sets NMACH=1), so nothing is said
+
+
+def _count_of(check: _Case, namelist: str, name: str, array: str) -> int:
+    """The count in force for ``array``: ``name`` when given, else the
+    number of elements given."""
+    value = check.value(namelist, name)
+    elements = check.elements(namelist, array)
+    if value is not None:
+        return max(0, int(value + 0.5))
+    return (max(elements) + 1) if elements else 0
+
+
+def _used(check: _Case, namelist: str, name: str, array: str) -> Iterator[tuple[int, float]]:
+    count = _count_of(check, namelist, name, array)
+    for index, value in sorted(check.elements(namelist, array).items()):
+        if index < count:
+            yield index, value
+
+
+def _show(value: float) -> str:
+    return f"{value:g}"
+
+
+# ----------------------------------------------------------------- flight
+
+
+def _flight(check: _Case) -> None:
+    fl = "FLTCON"
+    for index, mach in _used(check, fl, "NMACH", "MACH"):
+        if mach <= 0.0:
+            check.add(f"MACH({index + 1}) = {_show(mach)}: a Mach number must be positive",
+                      fl, "MACH", index)
+    if not check.elements(fl, "MACH"):
+        for index, speed in _used(check, fl, "NMACH", "VINF"):
+            if speed <= 0.0:
+                check.add(f"VINF({index + 1}) = {_show(speed)}: the speed must be positive",
+                          fl, "VINF", index)
+    for name, what in (("RNNUB", "Reynolds number per unit length"),
+                       ("PINF", "pressure"), ("TINF", "temperature")):
+        counter = "NALT" if name != "RNNUB" else "NMACH"
+        for index, value in _used(check, fl, counter, name):
+            if value <= 0.0:
+                check.add(f"{name}({index + 1}) = {_show(value)}: the {what} must be positive",
+                          fl, name, index)
+    _angles(check)
+
+
+def _angles(check: _Case) -> None:
+    """Repeated angles of attack, the Fortran's 1E-30 deg included where
+    NALPHA is larger than the angles given: the derivatives are differences
+    between neighbouring angles, and a repeated angle makes them 0/0."""
+    fl = "FLTCON"
+    given = check.elements(fl, "ALSCHD")
+    nalpha = _count_of(check, fl, "NALPHA", "ALSCHD")
+    if not given or nalpha > 20:
+        return
+    seen: dict[float, int] = {}
+    for index in range(nalpha):
+        alpha = given.get(index, UNUSED)
+        if alpha in seen:
+            first = seen[alpha]
+            if index in given:
+                check.add(f"ALSCHD({index + 1}) = {_show(alpha)} repeats ALSCHD({first + 1}): "
+                          "the derivatives are differences between angles", fl, "ALSCHD",
+                          index)
+            else:
+                check.add(f"NALPHA = {nalpha} but ALSCHD({first + 1}) and ALSCHD({index + 1}) "
+                          "are not given: the Fortran takes both as 1E-30 deg, one angle twice "
+                          "(its derivatives are then 0/0)", fl, "NALPHA", code="count")
+            return
+        seen[alpha] = index
+
+
+def _positive(check: _Case, namelist: str, name: str, what: str) -> None:
+    value = check.value(namelist, name)
+    if value is not None and value <= 0.0:
+        check.add(f"{name} = {_show(value)}: the {what} must be positive", namelist, name)
+
+
+# --------------------------------------------------------------- planforms
+
+
+def _planform(check: _Case, nl: str) -> None:
+    _positive(check, nl, "CHRDR", "root chord")
+    _positive(check, nl, "SSPN", "semi-span")
+    for name, what in (("CHRDTP", "tip chord"), ("CHRDBP", "break chord"),
+                       ("SSPNE", "exposed semi-span"), ("SSPNOP", "outboard semi-span")):
+        value = check.value(nl, name)
+        if value is not None and value < 0.0:
+            check.add(f"{name} = {_show(value)}: the {what} must not be negative", nl, name)
+    sspn, sspne = check.value(nl, "SSPN"), check.value(nl, "SSPNE")
+    if sspn is not None and sspne is not None and sspne > sspn:
+        check.add(f"SSPNE = {_show(sspne)} is larger than SSPN = {_show(sspn)}: the exposed "
+                  "semi-span is part of the semi-span", nl, "SSPNE")
+    sspnop = check.value(nl, "SSPNOP")
+    if sspn is not None and sspnop is not None and sspnop > sspn:
+        check.add(f"SSPNOP = {_show(sspnop)} is larger than SSPN = {_show(sspn)}", nl, "SSPNOP")
+    for name in ("SAVSI", "SAVSO"):
+        sweep = check.value(nl, name)
+        if sweep is not None and abs(sweep) >= 90.0:
+            check.add(f"{name} = {_show(sweep)} deg: a sweep angle must lie strictly between "
+                      "-90 and 90 deg", nl, name)
+
+
+# -------------------------------------------------------------------- body
+
+
+def _body(check: _Case) -> None:
+    nx = _count_of(check, "BODY", "NX", "X")
+    stations = [v for i, v in sorted(check.elements("BODY", "X").items()) if i < nx]
+    for i in range(1, len(stations)):
+        if stations[i] < stations[i - 1]:
+            check.add(f"X({i + 1}) = {_show(stations[i])} is ahead of X({i}) = "
+                      f"{_show(stations[i - 1])}: the stations must not decrease",
+                      "BODY", "X", i)
+            break
+    for name in ("R", "S", "P"):
+        elements = check.elements("BODY", name)
+        for index, value in sorted(elements.items()):
+            if index < nx and value < 0.0:
+                check.add(f"{name}({index + 1}) = {_show(value)} must not be negative",
+                          "BODY", name, index)
+                break
+        used = [v for i, v in elements.items() if i < nx]
+        if used and name != "P" and max(used) <= 0.0:
+            what = "radius" if name == "R" else "area"
+            check.add(f"every {name} is 0: the body has no cross section (the methods "
+                      f"divide by its largest {what})", "BODY", name)
+        if elements and len(used) < nx <= 20:
+            missing = min(i for i in range(nx) if i not in elements)
+            check.add(f"{name} gives {len(used)} of the NX = {nx} stations: {name}({missing + 1})"
+                      " is not given", "BODY", name, code="count")
+    given = {name for name in ("R", "S", "P") if check.elements("BODY", name)}
+    if stations and given not in ({"R"}, {"S"}, {"R", "S", "P"}):
+        have = ", ".join(sorted(given)) or "none of them"
+        check.add(f"the body is not adequately defined: give R, or S, or R, S and P together "
+                  f"with the stations X (this case gives {have})", "BODY", "X", code="missing")
+    zu, zl = check.elements("BODY", "ZU"), check.elements("BODY", "ZL")
+    if zu and zl and all(abs(zu.get(i, 0.0) - zl.get(i, 0.0)) <= 0.0 for i in range(nx)):
+        check.add("ZU and ZL are equal at every station: the body has no depth",
+                  "BODY", "ZU")
+
+
+# ---------------------------------------------------------------- sections
+
+
+def _coordinates(check: _Case, nl: str) -> None:
+    xcord = check.elements(nl, "XCORD")
+    if not xcord:
+        return
+    # YUPPER and MEAN share one storage, as do YLOWER and THICK (TYPEIN says
+    # which they are): shared/oracle/katiakms__for005 gives YUPPER with TYPEIN=2
+    for names in (("YUPPER", "MEAN"), ("YLOWER", "THICK")):
+        given = [n for n in names if check.elements(nl, n)]
+        if not given:
+            check.add(f"XCORD is given without {' or '.join(names)}: the section's contour "
+                      "needs both", nl, "XCORD", code="missing")
+            continue
+        elements = check.elements(nl, given[0])
+        if len(elements) != len(xcord):
+            check.add(f"{given[0]} has {len(elements)} values and XCORD {len(xcord)}: the "
+                      "coordinates must have the same length", nl, given[0], code="count")
+
+
+# ------------------------------------------------------------------- flaps
+
+
+def _flap(check: _Case, nl: str) -> None:
+    surface = "HTPLNF" if check.case.has("HTPLNF") and not check.case.has("WGPLNF") \
+        else "WGPLNF"
+    sspn = check.value(surface, "SSPN")
+    spanfi, spanfo = check.value(nl, "SPANFI"), check.value(nl, "SPANFO")
+    if sspn is not None and spanfi is not None and spanfi >= sspn:
+        check.add(f"SPANFI = {_show(spanfi)} is at or beyond the tip of the surface (${surface} "
+                  f"SSPN = {_show(sspn)}): the flap has no span on it", nl, "SPANFI")
+    elif sspn is not None and spanfo is not None and spanfo > sspn:
+        # the Fortran computes (shared/oracle/do328__do328jet-1spd-1alt, SPANFO 33.2 > 32.6)
+        check.add(f"SPANFO = {_show(spanfo)} is outboard of the surface (${surface} SSPN = "
+                  f"{_show(sspn)}); the Fortran computes with it as given", nl, "SPANFO",
+                  severity="warning")
+    if spanfi is not None and spanfo is not None and spanfi > spanfo:
+        check.add(f"SPANFI = {_show(spanfi)} is outboard of SPANFO = {_show(spanfo)}",
+                  nl, "SPANFI")
+    for name in ("CHRDFI", "CHRDFO"):
+        value = check.value(nl, name)
+        if value is not None and value < 0.0:
+            check.add(f"{name} = {_show(value)}: a flap chord must not be negative", nl, name)
+
+
+# ---------------------------------------------------------------- transonic
+
+
+def _transonic_section(check: _Case) -> None:
+    """The downwash at the horizontal tail of a case with a transonic Mach
+    number takes the wing section's Mach-0 lift-curve slope CLAMO (the
+    Fortran's CLMCH0 with TRANSN set): from the NACA card or the
+    coordinates, else the deck must give it in $WGSCHR."""
+    case = check.case
+    if not (case.has("WGSCHR") and case.has("WGPLNF") and case.has("HTPLNF")):
+        return
+    if any(s.component == "W" for s in case.sections) or check.elements("WGSCHR", "XCORD"):
+        return
+    if check.value("WGSCHR", "CLAMO") is not None:
+        return
+    low = check.value("FLTCON", "STMACH") or 0.6
+    high = check.value("FLTCON", "TSMACH") or 1.4
+    for index, mach in _used(check, "FLTCON", "NMACH", "MACH"):
+        if low < mach < high:
+            check.add(f"MACH({index + 1}) = {_show(mach)} is transonic: the downwash at the "
+                      "horizontal tail needs the wing section's Mach-0 lift-curve slope CLAMO "
+                      "in $WGSCHR (no NACA card or coordinates give it)", "FLTCON", "MACH",
+                      index, code="missing")
+            return
