@@ -286,6 +286,16 @@ def _planform(check: _Case, nl: str) -> None:
 
 def _body(check: _Case) -> None:
     nx = _count_of(check, "BODY", "NX", "X")
+    if check.elements("BODY", "X") and check.value("BODY", "NX") is None:
+        check.add("X is given without NX, the number of body stations", "BODY", "X",
+                  code="missing")
+        return
+    if 0 < nx < 2:
+        check.add(f"NX = {nx}: a body needs at least two stations", "BODY", "NX",
+                  code="count")
+        return
+    if nx > 20:
+        return  # said by the limit check
     stations = [v for i, v in sorted(check.elements("BODY", "X").items()) if i < nx]
     for i in range(1, len(stations)):
         if stations[i] < stations[i - 1]:
