@@ -50,7 +50,7 @@ def cut_note(card: Card, column: int) -> str:
     """``"; the card was cut at column 80"`` when the item starting at
     ``column`` of ``card`` runs up to column 80 of a card that goes on past
     it (so that what is read there is only the first part of the item)."""
-    if not card.cut.strip() or len(card.text) < WIDTH or column < 1:
+    if not card.cut.strip() or len(card.text) < WIDTH or not 1 <= column <= WIDTH:
         return ""
     if re.search(r"[ ,=$]", card.text[column - 1:]):
         return ""
