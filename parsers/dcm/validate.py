@@ -25,7 +25,9 @@ from datcom_py.namelists import namelist_table
 
 CODES = frozenset({"value", "count", "limit", "missing"})  # the codes of these checks
 UNUSED = 1.0e-30  # the Fortran's "no value" marker
-LENGTH_MAX = 1.8e19  # a length whose square (an area) still fits a REAL*4
+# a length whose cube (a volume, a chord-squared integral over the span)
+# still fits a REAL*4: 3.4028235e38 ** (1/3)
+LENGTH_MAX = 6.9e12
 PLANFORMS = ("WGPLNF", "HTPLNF", "VTPLNF", "VFPLNF")
 SECTIONS = {"WGSCHR": "W", "HTSCHR": "H", "VTSCHR": "V", "VFSCHR": "F"}
 # count variable -> (its limit, the arrays it counts, what one element is)
@@ -128,8 +130,9 @@ def validate_case(case, where, file: str) -> list[DeckError]:
 
 
 def _magnitudes(check: _Case) -> None:
-    """Lengths so large that the areas formed from them overflow a REAL*4
-    (the Fortran prints garbage, our engine overflows): SSPN = 1E30."""
+    """Lengths so large that the volumes and chord integrals formed from
+    them overflow a REAL*4 (the Fortran prints garbage, our engine
+    overflows or divides by an overflowed 0): SSPN = 1E30, CHRDTP = 1E19."""
     for namelist in check.case.namelists:
         table = namelist_table(namelist) or {}
         for name, variable in table.items():
@@ -138,8 +141,8 @@ def _magnitudes(check: _Case) -> None:
             for index, value in sorted(check.elements(namelist, name).items()):
                 if abs(value) > LENGTH_MAX:
                     label = f"{name}({index + 1})" if variable.is_array else name
-                    check.add(f"{label} = {value:.3g} ft: an area formed from a length this "
-                              f"large overflows the Fortran's REAL*4 (lengths up to "
+                    check.add(f"{label} = {value:.3g} ft: the volumes formed from a length this "
+                              f"large overflow the Fortran's REAL*4 (lengths up to "
                               f"{LENGTH_MAX:.2g} ft)", namelist, name, index)
                     break
 
@@ -233,6 +236,13 @@ def _angles(check: _Case) -> None:
     nalpha = _count_of(check, fl, "NALPHA", "ALSCHD")
     if not given or nalpha > 20:
         return
+    if nalpha == 1 and check.case.has("HTPLNF") and (check.case.has("WGPLNF")
+                                                     or check.case.has("BODY")):
+        check.add("one angle of attack with a horizontal tail: the tail's moment takes the "
+                  "lift-curve slope ahead of it, a difference between two angles (0 with one)",
+                  fl, "NALPHA" if check.value(fl, "NALPHA") is not None else "ALSCHD",
+                  code="count")
+        return
     seen: dict[float, int] = {}
     for index in range(nalpha):
         alpha = given.get(index, UNUSED)
@@ -262,8 +272,18 @@ def _positive(check: _Case, namelist: str, name: str, what: str) -> None:
 def _planform(check: _Case, nl: str) -> None:
     _positive(check, nl, "CHRDR", "root chord")
     _positive(check, nl, "SSPN", "semi-span")
+    _positive(check, nl, "SSPNE", "exposed semi-span")
+    kind = check.value(nl, "TYPE")
+    if kind is not None and round(kind) > 4:  # below 1 reads as straight (lkampoli__ex3: 0)
+        check.add(f"TYPE = {_show(kind)}: the planform type is 1 (straight tapered), 2 "
+                  "(double delta), 3 (cranked) or 4 (curved)", nl, "TYPE")
+    _panels(check, nl, kind)
+    lacking = [n for n in ("CHRDR", "CHRDTP", "SSPN") if check.value(nl, n) is None]
+    if lacking:
+        check.add(f"${nl} gives no {', '.join(lacking)}: a planform needs its root and tip "
+                  "chords and its semi-span", nl, None, code="missing")
     for name, what in (("CHRDTP", "tip chord"), ("CHRDBP", "break chord"),
-                       ("SSPNE", "exposed semi-span"), ("SSPNOP", "outboard semi-span")):
+                       ("SSPNOP", "outboard semi-span")):
         value = check.value(nl, name)
         if value is not None and value < 0.0:
             check.add(f"{name} = {_show(value)}: the {what} must not be negative", nl, name)
@@ -281,7 +301,35 @@ def _planform(check: _Case, nl: str) -> None:
                       "-90 and 90 deg", nl, name)
 
 
+def _panels(check: _Case, nl: str, kind: float | None) -> None:
+    """An outboard panel needs both SSPNOP and CHRDBP; a cranked or double
+    delta planform (TYPE 2, 3) has one. SSPNOP below ten times the Fortran's
+    "unused" means one panel (its WTGEOM)."""
+    outboard = check.value(nl, "SSPNOP")
+    if outboard is not None and outboard < 10 * UNUSED:
+        outboard = None
+    if outboard is not None and check.value(nl, "CHRDBP") is None:
+        check.add("SSPNOP is given without CHRDBP: an outboard panel needs its break chord",
+                  nl, "SSPNOP", code="missing")
+    if kind is not None and round(kind) in (2, 3) and outboard is None:
+        label = "double delta" if round(kind) == 2 else "cranked"
+        check.add(f"TYPE = {_show(kind)} ({label}) without SSPNOP and CHRDBP: the planform "
+                  "needs its outboard panel", nl, "TYPE", code="missing")
+
+
 # -------------------------------------------------------------------- body
+
+
+def _pinched(check: _Case, name: str, sections: list[float]) -> None:
+    """A section 0 between sections that are not: the nose and the tail may
+    close (R = 0 at the ends), the body may not between them (the methods
+    divide by the local section)."""
+    for index in range(1, len(sections) - 1):
+        if sections[index] <= 0.0 < max(sections[:index]):
+            check.add(f"{name}({index + 1}) = {_show(sections[index])} inside the body: only "
+                      "the first and the last station may have no cross section",
+                      "BODY", name, index)
+            return
 
 
 def _body(check: _Case) -> None:
@@ -315,10 +363,17 @@ def _body(check: _Case) -> None:
             what = "radius" if name == "R" else "area"
             check.add(f"every {name} is 0: the body has no cross section (the methods "
                       f"divide by its largest {what})", "BODY", name)
+        elif name != "P" and len(used) == nx:
+            _pinched(check, name, [elements[i] for i in range(nx)])
         if elements and len(used) < nx <= 20:
             missing = min(i for i in range(nx) if i not in elements)
             check.add(f"{name} gives {len(used)} of the NX = {nx} stations: {name}({missing + 1})"
                       " is not given", "BODY", name, code="count")
+    _positive(check, "BODY", "BLN", "nose length")
+    tail = check.value("BODY", "BLA")
+    if tail is not None and tail < 0.0:
+        check.add(f"BLA = {_show(tail)}: the afterbody length must not be negative", "BODY",
+                  "BLA")
     given = {name for name in ("R", "S", "P") if check.elements("BODY", name)}
     if stations and given not in ({"R"}, {"S"}, {"R", "S", "P"}):
         have = ", ".join(sorted(given)) or "none of them"
@@ -335,6 +390,11 @@ def _body(check: _Case) -> None:
 
 
 def _coordinates(check: _Case, nl: str) -> None:
+    for index, slope in sorted(check.elements(nl, "CLALPA").items()):
+        if slope <= 0.0:
+            check.add(f"CLALPA({index + 1}) = {_show(slope)}: the section lift-curve slope "
+                      "must be positive (the methods divide by it)", nl, "CLALPA", index)
+            break
     xcord = check.elements(nl, "XCORD")
     if not xcord:
         return
