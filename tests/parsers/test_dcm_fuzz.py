@@ -7,6 +7,8 @@ duplicate and swap cards, truncate cards, delete / insert characters.
 
 from __future__ import annotations
 
+import re
+
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -72,3 +74,29 @@ def test_arbitrary_text_gives_a_deck(text, dialect):
     deck = read_deck(" $BODY " + text, dialect=dialect)
     assert all(isinstance(p, DeckError) for p in deck.errors + deck.warnings)
     read_deck(write_deck(deck), dialect=deck.dialect)
+
+
+# constants the case checks must take without another exception: overflow,
+# underflow, zero, negative, huge repeat counts and counts beyond the limits
+NASTY = ["1.E400", "-1.E400", "1.E-400", "0.0", "-0.0", "100000000*2.0", "1.E30", "-5.0",
+         "90.0", "-90.0", "abc", "25.0", "1000.0", "0.5", "1.E19", "2*0.0", "51.0",
+         "99999999999999999999*1.0", "1.0E38"]
+_CONSTANT = re.compile(r"(?<=[=, ])[-+]?\d+\.\d*(?:E[-+]?\d+)?")
+
+
+@settings(max_examples=150, deadline=None, database=None,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(data=st.data())
+def test_decks_with_nasty_constants_give_a_deck_and_only_deck_errors(data):
+    require_shared(ORACLE)
+    text = data.draw(st.sampled_from(DECKS))
+    for _ in range(data.draw(st.integers(1, 4))):
+        found = list(_CONSTANT.finditer(text))
+        if not found:
+            break
+        m = data.draw(st.sampled_from(found))
+        text = text[:m.start()] + data.draw(st.sampled_from(NASTY)) + text[m.end():]
+    deck = read_deck(text)
+    for problem in deck.errors + deck.warnings:
+        assert isinstance(problem, DeckError) and problem.line >= 1
+        assert problem.render()
