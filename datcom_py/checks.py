@@ -87,3 +87,21 @@ def major_errors(case) -> list[str]:
         lines.append("0ERROR-MUST HAVE VERTICAL TAIL PLANFORM WHEN V.T.PRESENT"
                      "-MISSING NAME IS*VTPLNF*")
     return lines + list(ABORTED) if lines else []
+
+
+def refusals(case) -> list[str]:
+    """Why DATCOM's own input check does not compute ``case``, one message
+    a line (empty when it computes): the missing essential namelists of
+    MAJERR, and a flight condition without any speed (CHECK: MACH(1) =
+    VINF(1) = unused, "THE NEXT CASE WILL BE ATTEMPTED"). ``check`` reports
+    them; the run prints the Fortran's own lines for them."""
+    from datcom_py.flight import FlightConditionError, flight_conditions
+
+    messages = [m[1:].strip() for m in major_errors(case)
+                if m.startswith("0ERROR") or m.startswith("0MISSING")]
+    if not messages and case.has("FLTCON"):
+        try:
+            flight_conditions(case)
+        except FlightConditionError as exc:
+            messages.append(str(exc))
+    return messages

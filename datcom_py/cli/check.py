@@ -54,16 +54,15 @@ def run(args: argparse.Namespace) -> int:
 
 def _case_aborts(deck, path: Path) -> dict[int, list[str]]:
     """The case-level input check DATCOM makes before computing (missing
-    essential namelists: the Fortran's MAJERR), for the cases the reader
-    lets run, located at the case's first card."""
-    from datcom_py.checks import major_errors
+    essential namelists: the Fortran's MAJERR; no speed: its CHECK), for
+    the cases the reader lets run, located at the case's first card."""
+    from datcom_py.checks import refusals
 
     found: dict[int, list[str]] = {}
     for case in deck.cases:
         if not case.runnable:
             continue
-        messages = [m[1:].strip() for m in major_errors(case) if m.startswith("0ERROR")
-                    or m.startswith("0MISSING")]
+        messages = refusals(case)
         if messages:
             line = case.source.line if case.source else 0
             label = f" ({case.caseid.strip()})" if case.caseid.strip() else ""

@@ -445,3 +445,18 @@ def test_a_deck_without_a_case_exits_3(tmp_path, capsys):
     deck = _write(tmp_path, "CASEID NOTHING BUT CONTROL CARDS\nDIM FT\n")
     status, out = _check(deck, capsys)
     assert status == 3 and "no case: the deck has no namelist to read" in out
+
+
+def test_a_flight_condition_without_speed_is_refused_by_check_as_by_the_fortran(tmp_path,
+                                                                                capsys):
+    # the Fortran's CHECK: "NO SPEED REFERENCE IS INPUT MACH(1) = VINF(1) =
+    # UNUSED ... THE NEXT CASE WILL BE ATTEMPTED" (datcom_py.flight.NO_SPEED)
+    deck = _write(tmp_path, WING.replace("MACH(1)=0.28, ", "") + WING)
+    status, out = _check(deck, capsys)
+    assert status == 2
+    assert (f"{deck}:1:1: error: case 1 (WING 001 AR=6.25 TR=0.52 SWP=30.2 NACA 4-1417) would "
+            "be aborted by DATCOM: no speed reference is input: MACH(1) = VINF(1) = unused"
+            in out)
+    status, report, _ = _run(deck, capsys)
+    assert "0*** ERROR *** NO SPEED REFERENCE IS INPUT MACH(1) = VINF(1) = UNUSED" in report
+    assert report.count("WING ALONE CONFIGURATION") >= 1 and not NON_FINITE.search(report)
