@@ -332,6 +332,32 @@ def _pinched(check: _Case, name: str, sections: list[float]) -> None:
             return
 
 
+def _body_sections(check: _Case, nx: int) -> None:
+    """R, S, P, ZU and ZL at the NX stations: each given at every station
+    (the engine refuses a partial list: shared/oracle/pydatcom__canard
+    case 3 takes ZU of 10 stations from a SAVE case into NX = 19), R, S
+    and P not negative, and a cross section somewhere."""
+    for name in ("R", "S", "P", "ZU", "ZL"):
+        elements = check.elements("BODY", name)
+        used = [v for i, v in elements.items() if i < nx]
+        if elements and len(used) < nx:
+            missing = min(i for i in range(nx) if i not in elements)
+            check.add(f"{name} gives {len(used)} of the NX = {nx} stations: {name}({missing + 1})"
+                      " is not given", "BODY", name, code="count")
+        if name in ("ZU", "ZL"):
+            continue
+        negative = [i for i in sorted(elements) if i < nx and elements[i] < 0.0]
+        if negative:
+            check.add(f"{name}({negative[0] + 1}) = {_show(elements[negative[0]])} must not be "
+                      "negative", "BODY", name, negative[0])
+        if used and name != "P" and max(used) <= 0.0:
+            what = "radius" if name == "R" else "area"
+            check.add(f"every {name} is 0: the body has no cross section (the methods "
+                      f"divide by its largest {what})", "BODY", name)
+        elif name != "P" and len(used) == nx:
+            _pinched(check, name, [elements[i] for i in range(nx)])
+
+
 def _body(check: _Case) -> None:
     nx = _count_of(check, "BODY", "NX", "X")
     if check.elements("BODY", "X") and check.value("BODY", "NX") is None:
@@ -351,24 +377,7 @@ def _body(check: _Case) -> None:
                       f"{_show(stations[i - 1])}: the stations must not decrease",
                       "BODY", "X", i)
             break
-    for name in ("R", "S", "P"):
-        elements = check.elements("BODY", name)
-        for index, value in sorted(elements.items()):
-            if index < nx and value < 0.0:
-                check.add(f"{name}({index + 1}) = {_show(value)} must not be negative",
-                          "BODY", name, index)
-                break
-        used = [v for i, v in elements.items() if i < nx]
-        if used and name != "P" and max(used) <= 0.0:
-            what = "radius" if name == "R" else "area"
-            check.add(f"every {name} is 0: the body has no cross section (the methods "
-                      f"divide by its largest {what})", "BODY", name)
-        elif name != "P" and len(used) == nx:
-            _pinched(check, name, [elements[i] for i in range(nx)])
-        if elements and len(used) < nx <= 20:
-            missing = min(i for i in range(nx) if i not in elements)
-            check.add(f"{name} gives {len(used)} of the NX = {nx} stations: {name}({missing + 1})"
-                      " is not given", "BODY", name, code="count")
+    _body_sections(check, nx)
     _positive(check, "BODY", "BLN", "nose length")
     tail = check.value("BODY", "BLA")
     if tail is not None and tail < 0.0:
