@@ -130,16 +130,22 @@ def validate_case(case, where, file: str) -> list[DeckError]:
 
 
 def _magnitudes(check: _Case) -> None:
-    """Lengths so large that the volumes and chord integrals formed from
+    """Angles beyond one turn (TWISTA = 1E19 divided by zero), and lengths so large that the volumes and chord integrals formed from
     them overflow a REAL*4 (the Fortran prints garbage, our engine
     overflows or divides by an overflowed 0): SSPN = 1E30, CHRDTP = 1E19."""
     for namelist in check.case.namelists:
         table = namelist_table(namelist) or {}
         for name, variable in table.items():
-            if variable.unit != "length" or variable.alias_of:
+            if variable.unit not in ("length", "angle") or variable.alias_of:
                 continue
             for index, value in sorted(check.elements(namelist, name).items()):
-                if abs(value) > LENGTH_MAX:
+                if variable.unit == "angle" and abs(value) > 360.0:
+                    label = f"{name}({index + 1})" if variable.is_array else name
+                    check.add(f"{label} = {_show(value)} deg: an angle beyond one turn "
+                              "(the methods take its sine and cosine in REAL*4)",
+                              namelist, name, index)
+                    break
+                if variable.unit == "length" and abs(value) > LENGTH_MAX:
                     label = f"{name}({index + 1})" if variable.is_array else name
                     check.add(f"{label} = {value:.3g} ft: the volumes formed from a length this "
                               f"large overflow the Fortran's REAL*4 (lengths up to "
@@ -416,6 +422,12 @@ def _coordinates(check: _Case, nl: str) -> None:
                       "needs both", nl, "XCORD", code="missing")
             continue
         elements = check.elements(nl, given[0])
+        chord = max(xcord.values()) - min(xcord.values())
+        beyond = [i for i in sorted(elements) if abs(elements[i]) > chord]
+        if beyond:
+            check.add(f"{given[0]}({beyond[0] + 1}) = {_show(elements[beyond[0]])} is larger "
+                      f"than the chord (the span of XCORD, {_show(chord)}): no airfoil section",
+                      nl, given[0], beyond[0])
         if len(elements) != len(xcord):
             check.add(f"{given[0]} has {len(elements)} values and XCORD {len(xcord)}: the "
                       "coordinates must have the same length", nl, given[0], code="count")

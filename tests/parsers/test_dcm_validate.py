@@ -235,6 +235,11 @@ REFUSED = [
      "positive"),
     ("one angle of attack with a horizontal tail", "flap", "NALPHA=8.0", "NALPHA=1.0", "1.0",
      "count", "FLTCON", "NALPHA", "one angle of attack with a horizontal tail"),
+    ("an angle beyond one turn", "wing", "TWISTA=-2.5", "TWISTA=1.E19", "1.E19", "value",
+     "WGPLNF", "TWISTA", "TWISTA = 1e+19 deg: an angle beyond one turn"),
+    ("a section ordinate larger than the chord", "coord", "0.06, 0.05", "21.0, 0.05", "21.0",
+     "value", "WGSCHR", "YUPPER", "YUPPER(2) = 21 is larger than the chord (the span of "
+     "XCORD, 1): no airfoil section"),
     ("Mach 0", "wing", "MACH(1)=0.28", "MACH(1)=0.0", "0.0", "value", "FLTCON", "MACH",
      "MACH(1) = 0: a Mach number must be positive"),
     ("negative Mach", "wing", "MACH(1)=0.28", "MACH(1)=-0.5", "-0.5", "value", "FLTCON",
