@@ -28,6 +28,7 @@ UNUSED = 1.0e-30  # the Fortran's "no value" marker
 # a length whose cube (a volume, a chord-squared integral over the span)
 # still fits a REAL*4: 3.4028235e38 ** (1/3)
 LENGTH_MAX = 6.9e12
+VALUE_MAX = 1.8e19  # any other real: its square still fits a REAL*4
 PLANFORMS = ("WGPLNF", "HTPLNF", "VTPLNF", "VFPLNF")
 SECTIONS = {"WGSCHR": "W", "HTSCHR": "H", "VTSCHR": "V", "VFSCHR": "F"}
 # count variable -> (its limit, the arrays it counts, what one element is)
@@ -130,27 +131,32 @@ def validate_case(case, where, file: str) -> list[DeckError]:
 
 
 def _magnitudes(check: _Case) -> None:
-    """Angles beyond one turn (TWISTA = 1E19 divided by zero), and lengths so large that the volumes and chord integrals formed from
-    them overflow a REAL*4 (the Fortran prints garbage, our engine
-    overflows or divides by an overflowed 0): SSPN = 1E30, CHRDTP = 1E19."""
+    """Reals too large for the methods: angles beyond one turn (TWISTA =
+    1E19 divided by zero), values whose square overflows a REAL*4 (DELTAY =
+    1E30 printed NaN) and lengths whose cube does (the volumes and chord
+    integrals: SSPN = 1E30, CHRDTP = 1E19). The Fortran prints garbage there,
+    our engine overflows or divides by an overflowed 0."""
     for namelist in check.case.namelists:
-        table = namelist_table(namelist) or {}
-        for name, variable in table.items():
-            if variable.unit not in ("length", "angle") or variable.alias_of:
+        for name, variable in (namelist_table(namelist) or {}).items():
+            if variable.type != "real" or variable.alias_of:
                 continue
             for index, value in sorted(check.elements(namelist, name).items()):
-                if variable.unit == "angle" and abs(value) > 360.0:
+                reason = _too_large(variable.unit, value)
+                if reason:
                     label = f"{name}({index + 1})" if variable.is_array else name
-                    check.add(f"{label} = {_show(value)} deg: an angle beyond one turn "
-                              "(the methods take its sine and cosine in REAL*4)",
-                              namelist, name, index)
+                    check.add(f"{label} = {value:.4g}{reason}", namelist, name, index)
                     break
-                if variable.unit == "length" and abs(value) > LENGTH_MAX:
-                    label = f"{name}({index + 1})" if variable.is_array else name
-                    check.add(f"{label} = {value:.3g} ft: the volumes formed from a length this "
-                              f"large overflow the Fortran's REAL*4 (lengths up to "
-                              f"{LENGTH_MAX:.2g} ft)", namelist, name, index)
-                    break
+
+
+def _too_large(unit: str, value: float) -> str:
+    if unit == "angle" and abs(value) > 360.0:
+        return " deg: an angle beyond one turn (the methods take its sine and cosine)"
+    if abs(value) > VALUE_MAX:
+        return f": its square overflows the Fortran's REAL*4 (values up to {VALUE_MAX:.2g})"
+    if unit == "length" and abs(value) > LENGTH_MAX:
+        return (f" ft: the volumes formed from a length this large overflow the Fortran's "
+                f"REAL*4 (lengths up to {LENGTH_MAX:.2g} ft)")
+    return ""
 
 
 # ----------------------------------------------------------------- counts

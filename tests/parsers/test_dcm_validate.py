@@ -185,8 +185,8 @@ REFUSED = [
      "positive"),
     ("a value that cannot be read", "wing", "ALSCHD(1)=-6.0", "ALSCHD(1)=abc", "abc", "F",
      "FLTCON", "ALSCHD", "'abc' is not a number"),
-    ("a span too large for its area", "wing", "SSPNE=21.4226, SSPN=21.4226",
-     "SSPNE=21.4226, SSPN=1.E30", "1.E30", "value", "WGPLNF", "SSPN",
+    ("a span too large for its volumes", "wing", "SSPNE=21.4226, SSPN=21.4226",
+     "SSPNE=21.4226, SSPN=1.E13", "1.E13", "value", "WGPLNF", "SSPN",
      "the volumes formed from a length this large overflow"),
     ("negative tip chord", "wing", "CHRDTP=4.715", "CHRDTP=-4.715", "-4.715", "value",
      "WGPLNF", "CHRDTP", "CHRDTP = -4.715: the tip chord must not be negative"),
@@ -240,6 +240,9 @@ REFUSED = [
     ("a section ordinate larger than the chord", "coord", "0.06, 0.05", "21.0, 0.05", "21.0",
      "value", "WGSCHR", "YUPPER", "YUPPER(2) = 21 is larger than the chord (the span of "
      "XCORD, 1): no airfoil section"),
+    ("a section value whose square overflows", "schr", "DELTAY=2.793", "DELTAY=1.E30",
+     "1.E30", "value", "WGSCHR", "DELTAY", "DELTAY = 1e+30: its square overflows the "
+     "Fortran's REAL*4"),
     ("Mach 0", "wing", "MACH(1)=0.28", "MACH(1)=0.0", "0.0", "value", "FLTCON", "MACH",
      "MACH(1) = 0: a Mach number must be positive"),
     ("negative Mach", "wing", "MACH(1)=0.28", "MACH(1)=-0.5", "-0.5", "value", "FLTCON",
