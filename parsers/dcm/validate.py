@@ -29,6 +29,7 @@ UNUSED = 1.0e-30  # the Fortran's "no value" marker
 # still fits a REAL*4: 3.4028235e38 ** (1/3)
 LENGTH_MAX = 6.9e12
 VALUE_MAX = 1.8e19  # any other real: its square still fits a REAL*4
+SQUARE_TINY = 1.1e-19  # below it the square of a value is 0 in REAL*4
 PLANFORMS = ("WGPLNF", "HTPLNF", "VTPLNF", "VFPLNF")
 SECTIONS = {"WGSCHR": "W", "HTSCHR": "H", "VTSCHR": "V", "VFSCHR": "F"}
 # count variable -> (its limit, the arrays it counts, what one element is)
@@ -220,23 +221,28 @@ def _show(value: float) -> str:
 
 def _flight(check: _Case) -> None:
     fl = "FLTCON"
-    for index, mach in _used(check, fl, "NMACH", "MACH"):
-        if mach <= 0.0:
-            check.add(f"MACH({index + 1}) = {_show(mach)}: a Mach number must be positive",
-                      fl, "MACH", index)
+    speeds = [("MACH", "Mach number")]
     if not check.elements(fl, "MACH"):
-        for index, speed in _used(check, fl, "NMACH", "VINF"):
-            if speed <= 0.0:
-                check.add(f"VINF({index + 1}) = {_show(speed)}: the speed must be positive",
-                          fl, "VINF", index)
-    for name, what in (("RNNUB", "Reynolds number per unit length"),
-                       ("PINF", "pressure"), ("TINF", "temperature")):
-        counter = "NALT" if name != "RNNUB" else "NMACH"
+        speeds = [("VINF", "speed")]
+    for name, what in speeds + [("RNNUB", "Reynolds number per unit length"),
+                                ("PINF", "pressure"), ("TINF", "temperature")]:
+        counter = "NALT" if name in ("PINF", "TINF") else "NMACH"
         for index, value in _used(check, fl, counter, name):
-            if value <= 0.0:
-                check.add(f"{name}({index + 1}) = {_show(value)}: the {what} must be positive",
-                          fl, name, index)
+            if not _divisor(value):
+                check.add(f"{name}({index + 1}) = {_show(value)}: the {what} must be "
+                          f"positive{_tiny_note(value)}", fl, name, index)
     _angles(check)
+
+
+def _divisor(value: float) -> bool:
+    """A value the methods may divide by, squared: positive, and its
+    square a REAL*4 that is not 0."""
+    return value >= SQUARE_TINY
+
+
+def _tiny_note(value: float) -> str:
+    return (f" (it is, but its square underflows to 0 in REAL*4, and the methods divide "
+            f"by it)" if 0.0 < value < SQUARE_TINY else "")
 
 
 def _angles(check: _Case) -> None:
@@ -274,8 +280,9 @@ def _angles(check: _Case) -> None:
 
 def _positive(check: _Case, namelist: str, name: str, what: str) -> None:
     value = check.value(namelist, name)
-    if value is not None and value <= 0.0:
-        check.add(f"{name} = {_show(value)}: the {what} must be positive", namelist, name)
+    if value is not None and not _divisor(value):
+        check.add(f"{name} = {_show(value)}: the {what} must be positive{_tiny_note(value)}",
+                  namelist, name)
 
 
 # --------------------------------------------------------------- planforms
@@ -412,7 +419,7 @@ def _body(check: _Case) -> None:
 
 def _coordinates(check: _Case, nl: str) -> None:
     for index, slope in sorted(check.elements(nl, "CLALPA").items()):
-        if slope <= 0.0:
+        if not _divisor(slope):
             check.add(f"CLALPA({index + 1}) = {_show(slope)}: the section lift-curve slope "
                       "must be positive (the methods divide by it)", nl, "CLALPA", index)
             break

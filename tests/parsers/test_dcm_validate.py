@@ -243,8 +243,11 @@ REFUSED = [
     ("a section value whose square overflows", "schr", "DELTAY=2.793", "DELTAY=1.E30",
      "1.E30", "value", "WGSCHR", "DELTAY", "DELTAY = 1e+30: its square overflows the "
      "Fortran's REAL*4"),
+    ("a nose length whose square underflows", "body", "BLN=2.1688", "BLN=1.E-20", "1.E-20",
+     "value", "BODY", "BLN", "BLN = 1e-20: the nose length must be positive (it is, but its "
+     "square underflows to 0 in REAL*4, and the methods divide by it)"),
     ("Mach 0", "wing", "MACH(1)=0.28", "MACH(1)=0.0", "0.0", "value", "FLTCON", "MACH",
-     "MACH(1) = 0: a Mach number must be positive"),
+     "MACH(1) = 0: the Mach number must be positive"),
     ("negative Mach", "wing", "MACH(1)=0.28", "MACH(1)=-0.5", "-0.5", "value", "FLTCON",
      "MACH", "MACH(1) = -0.5"),
     ("duplicate angles", "wing", "-4.0, -2.0", "-4.0, -4.0", ("-4.0, -4.0", "-4.0, 0.0"), "value", "FLTCON",
