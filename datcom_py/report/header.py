@@ -52,7 +52,10 @@ CODES = "ABCDEF"
 CONTROL_CODES = ("control-card", "comment-card")
 # problems the Fortran reports elsewhere than beside the card (it inserts a
 # $END card for a missing termination): nothing printed after the card
-SILENT_CODES = ("termination", "section-ignored")  # the Fortran prints no mark for these
+SILENT_CODES = ("termination", "section-ignored",  # the Fortran prints no mark for these
+                # nor for datcom-py's own checks (parsers.dcm.validate, the card cut at
+                # column 80, the file's bytes): they go to stderr, not beside the card
+                "value", "count", "limit", "missing", "column-80", "encoding")
 END_ADDED = "** MISSING NAMELIST TERMINATION ADDED **"
 
 

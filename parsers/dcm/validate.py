@@ -353,16 +353,23 @@ def _pinched(check: _Case, name: str, sections: list[float]) -> None:
 
 def _body_sections(check: _Case, nx: int) -> None:
     """R, S, P, ZU and ZL at the NX stations: each given at every station
-    (the engine refuses a partial list: shared/oracle/pydatcom__canard
-    case 3 takes ZU of 10 stations from a SAVE case into NX = 19), R, S
-    and P not negative, and a cross section somewhere."""
+    (ZU, ZL only warned: shared/oracle/pydatcom__canard merges a second
+    $BODY with NX = 19 into the ZU, ZL of 10 stations of the first, which
+    the Fortran computes, its flight page printed), R, S and P not
+    negative, and a cross section somewhere."""
     for name in ("R", "S", "P", "ZU", "ZL"):
         elements = check.elements("BODY", name)
         used = [v for i, v in elements.items() if i < nx]
         if elements and len(used) < nx:
             missing = min(i for i in range(nx) if i not in elements)
-            check.add(f"{name} gives {len(used)} of the NX = {nx} stations: {name}({missing + 1})"
-                      " is not given", "BODY", name, code="count")
+            message = (f"{name} gives {len(used)} of the NX = {nx} stations: "
+                       f"{name}({missing + 1}) is not given")
+            if name in ("ZU", "ZL"):  # the Fortran computes with its unused value there
+                check.add(message + " (the Fortran computes with its unused value there; "
+                          "datcom-py's body does not take a partial ZU, ZL yet)", "BODY", name,
+                          code="count", severity="warning")
+            else:
+                check.add(message, "BODY", name, code="count")
         if name in ("ZU", "ZL"):
             continue
         negative = [i for i in sorted(elements) if i < nx and elements[i] < 0.0]

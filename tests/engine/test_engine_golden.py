@@ -144,6 +144,9 @@ def test_generated_subsonic_body_decks_line_up_with_the_fortran(name):
             assert_lines_up(a, b, f"{name} page {p} line {n}")
 
 
+from tests.parsers.test_dcm_oracle import STATUS  # noqa: E402  (oracle/INDEX.tsv)
+
+
 def _computed_decks():
     from tests.support import oracle_cases
     return oracle_cases(ORACLE) + oracle_cases(ORACLE_GEN)
@@ -163,6 +166,8 @@ def _whole_reports():
         ours = [line for line in ours if not line.startswith("0*** DATCOM-PY: DUMP ")]
         text = folder.joinpath("datcom.out").read_text(errors="replace")
         if any("DATCOM-PY" in line for line in ours) or any(m in text for m in NOT_YET):
+            continue
+        if STATUS.get(folder.name) == "CRASH":  # the Fortran's report ends early
             continue
         yield folder, ours, without_dump(text.rstrip("\n"))
 

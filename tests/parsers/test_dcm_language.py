@@ -226,7 +226,7 @@ def test_input_check_classes_a_to_f(card, code, column):
 
 def test_unknown_variable_suggests_the_nearest_name_and_renders_with_a_caret():
     deck = read_deck(" $WGPLNF CHRDR=1.0,DHDAHI=0.0$\n", file="w.dcm")
-    (error,) = deck.errors
+    (error,) = [e for e in deck.errors if e.code not in CODES]
     assert error.suggestion == "DHDADI" and error.variable == "DHDAHI"
     text = error.render()
     assert text.startswith("w.dcm:1:20: error [A]:") and "did you mean DHDADI?" in text

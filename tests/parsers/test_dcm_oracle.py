@@ -104,47 +104,19 @@ def test_cases_the_fortran_skips_are_not_runnable(case_dir):
     case_dir = _deck_dir(case_dir)
     deck = read_deck(case_dir / "input.dcm", dialect="usaf")
     skipped = cases_not_run(case_dir / "datcom.out")[:len(deck.cases)]
-    assert [not ok for ok in _runnable_as_the_fortran(deck, case_dir.name)] == skipped
+    assert [not c.runnable for c in deck.cases] == skipped
 
 
 CLEAN = ("CLEAN", "CLEAN_BLANKCARD_WARN", "RAN_WITH_NAN")  # input accepted by the Fortran
-
-# Decks whose cases the Fortran computes but the case checks refuse
-# (parsers.dcm.validate), because the engine cannot take the input: its
-# body raised "ZU gives 10 of the NX=19 stations" before the checks (the
-# deck's second $BODY sets NX = 19 and keeps the ZU, ZL of 10 stations of
-# the first; the Fortran computes with its unused value beyond them).
-REFUSED_BY_OUR_CHECKS = {"pydatcom__canard": {("count", "ZU"), ("count", "ZL")},
-                         "pydatcom__canard__nocomments": {("count", "ZU"), ("count", "ZL")}}
-
-
-def _fortran_errors(deck, name: str) -> tuple:
-    """The deck's errors less the case-check errors listed for ``name``."""
-    ours = REFUSED_BY_OUR_CHECKS.get(name, set())
-    return tuple(e for e in deck.errors if (e.code, e.variable) not in ours)
-
-
-def _runnable_as_the_fortran(deck, name: str) -> list[bool]:
-    """Each case's ``runnable``, as the Fortran's input check alone would
-    leave it for the decks listed above (read in a dialect without other
-    errors)."""
-    if name in REFUSED_BY_OUR_CHECKS and not _fortran_errors(deck, name):
-        found = {(e.code, e.variable) for e in deck.errors}
-        assert REFUSED_BY_OUR_CHECKS[name] <= found  # the refusal is the one listed
-        assert [c.runnable for c in deck.cases] == [False] * len(deck.cases)
-        return [True] * len(deck.cases)
-    return [c.runnable for c in deck.cases]
-
 
 @pytest.mark.parametrize("case_dir", _params(
     [d for d in oracle_cases(ORACLE) if STATUS.get(d.name) in CLEAN] + oracle_cases(ORACLE_GEN)))
 def test_clean_decks_give_no_errors(case_dir):
     case_dir = _deck_dir(case_dir)
-    name = case_dir.name
-    assert _fortran_errors(read_deck(case_dir / "input.dcm"), name) == ()  # auto dialect
+    assert read_deck(case_dir / "input.dcm").errors == ()  # auto dialect
     deck = read_deck(case_dir / "input.dcm", dialect="usaf")
-    assert _fortran_errors(deck, name) == ()
-    assert all(_runnable_as_the_fortran(deck, name))
+    assert deck.errors == ()
+    assert all(c.runnable for c in deck.cases)
     # a NACA card before a blank card: the Fortran ignores it without a mark
     # the case checks' warnings are ours (where the Fortran computes anyway:
     # lkampoli__ex1 NALPHA=11 with ten angles, do328jet SPANFO beyond SSPN)
@@ -167,9 +139,8 @@ def test_datcomplus_reads_comment_card_decks_without_errors(case_dir):
     for dialect in ("datcomplus", "auto"):
         deck = read_deck(case_dir / "input.dcm", dialect=dialect)
         assert deck.dialect == "datcomplus"
-        errors = _fortran_errors(deck, case_dir.name)
-        assert errors == (), [e.render() for e in errors]
-        assert all(_runnable_as_the_fortran(deck, case_dir.name))
+        assert deck.errors == (), [e.render() for e in deck.errors]
+        assert all(c.runnable for c in deck.cases)
 
 
 @pytest.mark.parametrize("case_dir", _params(
