@@ -114,26 +114,19 @@ def summary_line(tally: Tally) -> str:
 
 
 def read_deck_file(deck_path: Path, dialect: str, tally: Tally):
-    """The deck, or None (status 3) when it cannot be read at all."""
+    """The deck, or None (status 3) when it cannot be read at all. The file
+    is read by ``parsers.dcm.read_deck_text``, as ``check`` reads it (BOM,
+    Latin-1, a folder, an empty or binary file: ``NotADeck``)."""
     from datcom_py.errors import DatcomError
-    from parsers.dcm import read_deck
+    from parsers.dcm import read_deck, read_deck_text
 
+    deck = problem = None
     try:
-        data = Path(deck_path).read_bytes()
-    except OSError as exc:
-        reason = exc.strerror or str(exc)
-        tally.lines.append(f"datcom-py: cannot read {deck_path}: {reason}")
-        return None
-    problem = ("is empty" if not data.strip() else
-               "is not a deck (a binary file)" if b"\0" in data[:65536] else None)
-    deck = None
-    if problem is None:
-        try:
-            deck = read_deck(data, file=str(deck_path), dialect=dialect)
-        except DatcomError as exc:
-            problem = f"cannot be read: {exc}"
-        else:
-            problem = None if deck.cases else "has no case"
+        deck = read_deck(read_deck_text(deck_path), file=str(deck_path), dialect=dialect)
+    except DatcomError as exc:  # NotADeck, or a deck that cannot be read at all
+        problem = getattr(exc, "message", str(exc))
+    else:
+        problem = None if deck.cases else "has no case"
     if problem is not None:
         tally.lines.append(f"datcom-py: {deck_path} {problem}")
         return None
