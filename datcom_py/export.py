@@ -67,8 +67,9 @@ JSON (``to_json``, ``from_json``), schema version ``SCHEMA_VERSION``
      "precision": "printed" | "unrounded",
      "source": str, "warnings": [str],
      "cases": [{"index": int, "caseid": str, "errors": [str],
+                "units": "FT" | "IN" | "M" | "CM",  (unit system of the dimensional cells)
                 "input_error": str, "internal_error": null | {"type": str,
-                "message": str, "traceback": str},          (both optional)
+                "message": str, "traceback": str},          (these three optional)
                 "pages": [{"kind": str, "configuration": str, "caseid": str,
                            "title": str, "notes": [str],
                            "marks": [{"what": str, "why": str, "section": str,
@@ -429,7 +430,7 @@ def _page_json(page: Page) -> dict:
 def to_json(results: Results, indent: int | None = 1) -> str:
     """Every page (result, echo, CONERR, dump) as JSON (schema above)."""
     cases = [{"index": case.index, "caseid": case.caseid, "errors": list(case.errors),
-              "input_error": case.input_error,
+              "units": case.units, "input_error": case.input_error,
               "internal_error": case.internal_error and dataclasses.asdict(case.internal_error),
               "pages": [_page_json(p) for p in case.pages]} for case in results.cases]
     return json.dumps({"schema": SCHEMA, "schema_version": SCHEMA_VERSION,
@@ -475,5 +476,6 @@ def from_json(text: str) -> Results:
         internal = case.get("internal_error")
         results.cases.append(CaseResult(case["index"], case["caseid"], pages,
                                         list(case["errors"]), case.get("input_error", ""),
-                                        InternalError(**internal) if internal else None))
+                                        InternalError(**internal) if internal else None,
+                                        units=case.get("units", "FT")))
     return results

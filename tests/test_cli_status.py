@@ -13,6 +13,7 @@ import signal
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 import datcom_py.engine as engine
@@ -77,10 +78,20 @@ def test_status_1_a_case_without_method_is_marked_and_the_others_run(tmp_path, c
                        "3 pages computed, 1 page marked, 0 errors")
 
 
-def test_status_1_a_value_that_is_not_finite_is_marked_and_named(tmp_path, capsys):
-    # ALSCHD with -4.0 twice: the body's alpha derivatives divide by a zero
-    # alpha step on the first rows (the Fortran's own NaN on such decks)
-    deck = _deck(tmp_path, BODY.read_text().replace("-4.0, -3.0, -2.0", "-4.0, -4.0, -2.0"))
+def test_status_1_a_value_that_is_not_finite_is_marked_and_named(tmp_path, capsys, monkeypatch):
+    # The deck boundary refuses the inputs known to give a non-finite value
+    # (duplicate angles: tests/parsers/test_dcm_validate.py), so a method
+    # returning one is simulated: the body's CLA made NaN at every angle.
+    computed = engine.body_point
+
+    def nan_lift_slope(*args, **kwargs):
+        result = computed(*args, **kwargs)
+        values, flags = result.columns["CLA"]
+        result.columns["CLA"] = (np.full_like(values, np.nan), flags)
+        return result
+
+    monkeypatch.setattr(engine, "body_point", nan_lift_slope)
+    deck = _deck(tmp_path, BODY.read_text())
     assert main([str(deck)]) == 1
     report = deck.with_name("datcom.out").read_text()
     tokens = re.findall(r"[-+]?\b(?:nan|inf|infinity)\b", report, re.IGNORECASE)
@@ -88,8 +99,16 @@ def test_status_1_a_value_that_is_not_finite_is_marked_and_named(tmp_path, capsy
     err = _err_lines(capsys)
     for mach in ("0.380", "0.590", "0.600"):
         assert (f"{deck}: case 1 ({BODY_ID}): warning: static page BODY ALONE at MACH {mach}: "
-                "CLA, CMA, CYB, CNB not finite (marked, not printed as a number)") in err
+                "CLA not finite (marked, not printed as a number)") in err
     assert err[-1].endswith("1 of 1 case run, 0 pages computed, 3 pages marked, 0 errors")
+
+
+def test_duplicate_angles_are_refused_at_the_deck_boundary(tmp_path, capsys):
+    # ALSCHD with -4.0 twice gave NaN derivatives (a zero alpha step); now
+    # the case is refused for its input and nothing is computed for it
+    deck = _deck(tmp_path, BODY.read_text().replace("-4.0, -3.0, -2.0", "-4.0, -4.0, -2.0"))
+    assert main([str(deck)]) == 2
+    assert "NaN" not in deck.with_name("datcom.out").read_text()
 
 
 def test_status_2_an_input_error_is_named_and_the_report_written(tmp_path, capsys):
@@ -107,7 +126,8 @@ def test_status_2_an_input_refused_by_the_engine_beside_a_case_that_runs(tmp_pat
     deck = _deck(tmp_path, bad + BODY.read_text())
     assert main([str(deck)]) == 2
     err = _err_lines(capsys)
-    assert f"{deck}: case 1 ({BODY_ID}): error: $BODY NX=1: a body needs at least two stations" in err
+    assert any(line.startswith(f"{deck}:8:11: error [count]: NX = 1: a body needs at least two stations")
+               for line in err)
     assert err[-1].endswith("1 of 2 cases run, 3 pages computed, 0 pages marked, 1 error")
 
 
@@ -128,7 +148,7 @@ def test_status_3_not_a_deck_writes_nothing_and_keeps_the_old_report(tmp_path, c
 def test_status_3_a_folder_is_not_a_deck(tmp_path, capsys):
     assert main([str(tmp_path), "-o", str(tmp_path / "datcom.out")]) == 3
     err = _err_lines(capsys)
-    assert err[0] == f"datcom-py: cannot read {tmp_path}: Is a directory"
+    assert err[0] == f"datcom-py: {tmp_path} is a folder, not a deck file"
     assert list(tmp_path.iterdir()) == []
 
 
