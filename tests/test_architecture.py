@@ -64,6 +64,8 @@ _CLI = ("a CLI subcommand module, reworked in parallel (exit-status contract); i
         "when its command runs, which cli/__init__ already defers: to hoist after that merge")
 FUNCTION_LEVEL_EXCEPTIONS = {
     ("datcom_py.checks", "datcom_py.units"): "the input checks are reworked in parallel; " + _OUTSIDE,
+    ("datcom_py.checks", "datcom_py.flight"): "the input checks are reworked in parallel; " + _OUTSIDE,
+    ("comparisons.validation.classical_wing", "datcom_py.errors"): _OUTSIDE,
     ("datcom_py.cli", "datcom_py"): "``--version`` reads datcom_py.__version__ (the package itself, "
                                     "already imported)",
     ("datcom_py.cli", "datcom_py.cli.run"): "a subcommand module, imported when the command line runs, "
