@@ -31,7 +31,7 @@ from typing import Mapping
 import numpy as np
 
 from datcom_py.charts.fortran_tables import trapezoid
-from datcom_py.errors import CaseInputError
+from datcom_py.errors import CaseInputError, NoMethod
 from datcom_py.methods.classical.body_tables import (
     cone_frustum_volume,
     resample,
@@ -47,7 +47,12 @@ def _given(values: Mapping, name: str, count: int) -> np.ndarray | None:
     if not seq or math.isnan(seq[0]):
         return None
     if len(seq) < count or any(math.isnan(v) for v in seq):
-        raise CaseInputError(f"$BODY {name} gives {len(seq)} of the NX={count} stations")
+        given = sum(not math.isnan(v) for v in seq)
+        if name in ("ZU", "ZL"):  # the deck check only warns: the Fortran computes it
+            raise NoMethod(f"$BODY {name} gives {given} of the NX={count} stations",
+                           "the Fortran computes with its unused value at the stations not "
+                           "given; datcom-py's body does not take a partial ZU, ZL yet", "4.2")
+        raise CaseInputError(f"$BODY {name} gives {given} of the NX={count} stations")
     return np.asarray(seq, dtype=float)
 
 

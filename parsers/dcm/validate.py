@@ -29,7 +29,9 @@ UNUSED = 1.0e-30  # the Fortran's "no value" marker
 # still fits a REAL*4: 3.4028235e38 ** (1/3)
 LENGTH_MAX = 6.9e12
 VALUE_MAX = 1.8e19  # any other real: its square still fits a REAL*4
-SQUARE_TINY = 1.1e-19  # below it the square of a value is 0 in REAL*4
+SQUARE_TINY = 1.1e-19
+# geometric altitudes the 1962 standard atmosphere covers (datcom_py.atmosphere) [ft]
+ALTITUDE_RANGE = (-16404.0, 2296588.0)  # below it the square of a value is 0 in REAL*4
 PLANFORMS = ("WGPLNF", "HTPLNF", "VTPLNF", "VFPLNF")
 SECTIONS = {"WGSCHR": "W", "HTSCHR": "H", "VTSCHR": "V", "VFSCHR": "F"}
 # count variable -> (its limit, the arrays it counts, what one element is)
@@ -231,6 +233,18 @@ def _flight(check: _Case) -> None:
             if not _divisor(value):
                 check.add(f"{name}({index + 1}) = {_show(value)}: the {what} must be "
                           f"positive{_tiny_note(value)}", fl, name, index)
+    for index, value in _used(check, fl, "NALT", "ALT"):
+        if not ALTITUDE_RANGE[0] <= value <= ALTITUDE_RANGE[1]:
+            check.add(f"ALT({index + 1}) = {_show(value)} ft: beyond the 1962 standard "
+                      f"atmosphere ({_show(ALTITUDE_RANGE[0])} to {_show(ALTITUDE_RANGE[1])} ft)",
+                      fl, "ALT", index)
+            break
+    rnnub = check.elements(fl, "RNNUB")
+    nmach = max(1, _count_of(check, fl, "NMACH", "MACH" if check.elements(fl, "MACH") else "VINF"))
+    missing = [i for i in range(nmach) if i not in rnnub]
+    if rnnub and missing:  # the methods take log10 of the Reynolds number
+        check.add(f"RNNUB gives {nmach - len(missing)} of the {nmach} Mach numbers' Reynolds "
+                  f"numbers: RNNUB({missing[0] + 1}) is not given", fl, "RNNUB", code="count")
     _angles(check)
 
 
@@ -252,6 +266,15 @@ def _angles(check: _Case) -> None:
     fl = "FLTCON"
     given = check.elements(fl, "ALSCHD")
     nalpha = _count_of(check, fl, "NALPHA", "ALSCHD")
+    special = any(check.case.has(nl) for nl in ("LARWB", "TRNJET", "HYPEFF"))
+    # (without SYNTHS, DATCOM's own check, MAJERR, aborts the case first and says so)
+    components = any(check.case.has(nl) for nl in ("BODY",) + PLANFORMS)
+    if not given and check.case.has(fl) and check.case.has("SYNTHS") and components \
+            and not special:
+        check.add("no angle of attack: FLTCON gives no ALSCHD (the methods tabulate over "
+                  "the angles of attack)", fl, "NALPHA" if check.value(fl, "NALPHA") is not None
+                  else None, code="missing")
+        return
     if not given or nalpha > 20:
         return
     if nalpha == 1 and check.case.has("HTPLNF") and (check.case.has("WGPLNF")
@@ -425,6 +448,10 @@ def _body(check: _Case) -> None:
 
 
 def _coordinates(check: _Case, nl: str) -> None:
+    for name, what in (("LERI", "leading-edge radius"), ("TOVC", "thickness ratio")):
+        value = check.value(nl, name)
+        if value is not None and value < 0.0:  # the drag methods take its square root
+            check.add(f"{name} = {_show(value)}: the {what} must not be negative", nl, name)
     for index, slope in sorted(check.elements(nl, "CLALPA").items()):
         if not _divisor(slope):
             check.add(f"CLALPA({index + 1}) = {_show(slope)}: the section lift-curve slope "
@@ -433,6 +460,14 @@ def _coordinates(check: _Case, nl: str) -> None:
     xcord = check.elements(nl, "XCORD")
     if not xcord:
         return
+    npts = check.value(nl, "NPTS")
+    used = sorted(xcord)[: int(round(npts))] if npts and npts >= 1 else sorted(xcord)
+    for before, after in zip(used, used[1:]):
+        if not xcord[after] > xcord[before]:  # the section's slopes divide by the step
+            check.add(f"XCORD({after + 1}) = {_show(xcord[after])} after XCORD({before + 1}) = "
+                      f"{_show(xcord[before])}: the section stations must increase strictly",
+                      nl, "XCORD", after)
+            break
     # YUPPER and MEAN share one storage, as do YLOWER and THICK (TYPEIN says
     # which they are): shared/oracle/katiakms__for005 gives YUPPER with TYPEIN=2
     for names in (("YUPPER", "MEAN"), ("YLOWER", "THICK")):

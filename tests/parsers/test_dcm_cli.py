@@ -44,7 +44,8 @@ def test_check_dialects_on_a_comment_card_deck(tmp_path, capsys):
 
 def test_check_warnings_alone_exit_0(tmp_path, capsys):
     deck = tmp_path / "w.dcm"
-    deck.write_text(" $OPTINS SREF=1.0$\n\n $BODY NX=2.0, X(1)=0.0,1.0, R(1)=0.0,0.5$\n $FLTCON NMACH=1.0, MACH(1)=0.2$\n"
+    deck.write_text(" $OPTINS SREF=1.0$\n\n $BODY NX=2.0, X(1)=0.0,1.0, R(1)=0.0,0.5$\n"
+                    " $FLTCON NMACH=1.0, MACH(1)=0.2, NALPHA=2.0, ALSCHD(1)=0.0, 2.0$\n"
                     " $SYNTHS XCG=0.0$\n")
     assert main(["check", str(deck)]) == 0
     assert f"{deck}:2:1: warning [blank-card]" in capsys.readouterr().out

@@ -261,6 +261,23 @@ REFUSED = [
     ("flap outboard of the surface", "flap", "SPANFI=2.959, SPANFO=5.6158",
      "SPANFI=25.0, SPANFO=30.0", "25.0", "value", "SYMFLP", "SPANFI",
      "SPANFI = 25 is at or beyond the tip of the surface ($WGPLNF SSPN = 22.3183)"),
+    # found by the fuzz harness (benchmarks/fuzz_decks.py --seed 7): each made
+    # the engine refuse or raise after check had passed the deck
+    ("section stations that do not increase", "coord", "XCORD(1)=0.0, 0.25, 0.5",
+     "XCORD(1)=0.0, 0.5, 0.4", "0.4", "value", "WGSCHR", "XCORD",
+     "XCORD(3) = 0.4 after XCORD(2) = 0.5: the section stations must increase strictly"),
+    ("a negative leading-edge radius", "schr", "LERI=0.0144", "LERI=-0.0144", "-0.0144",
+     "value", "WGSCHR", "LERI", "LERI = -0.0144: the leading-edge radius must not be negative"),
+    ("an altitude beyond the standard atmosphere", "wing", "NMACH=1.0,",
+     "NMACH=1.0, NALT=1.0, ALT(1)=7.E6,", "7.E6", "value", "FLTCON", "ALT",
+     "ALT(1) = 7e+06 ft: beyond the 1962 standard atmosphere"),
+    ("RNNUB for fewer Mach numbers than NMACH", "wing",
+     "NMACH=1.0, MACH(1)=0.28, RNNUB(1)=1.498E6", "NMACH=2.0, MACH(1)=0.28, 0.3, RNNUB(1)=1.498E6",
+     "1.498E6", "count", "FLTCON", "RNNUB",
+     "RNNUB gives 1 of the 2 Mach numbers' Reynolds numbers: RNNUB(2) is not given"),
+    ("no angle of attack", "body", "NALPHA=5.0, ALSCHD(1)=-4.0, 0.0, 4.0, 8.0, 12.0,",
+     "NALPHA=5.0,", "5.0", "missing", "FLTCON", "NALPHA",
+     "no angle of attack: FLTCON gives no ALSCHD"),
 ]
 
 
@@ -470,3 +487,19 @@ def test_a_flight_condition_without_speed_is_refused_by_check_as_by_the_fortran(
     status, report, _ = _run(deck, capsys)
     assert "0*** ERROR *** NO SPEED REFERENCE IS INPUT MACH(1) = VINF(1) = UNUSED" in report
     assert report.count("WING ALONE CONFIGURATION") >= 1 and not NON_FINITE.search(report)
+
+
+def test_a_partial_zu_is_warned_by_check_and_marked_not_computed_by_run(tmp_path, capsys):
+    """ZU at fewer stations than NX: the Fortran computes with its unused
+    value there (shared/oracle/pydatcom__canard, CLEAN), datcom-py's body
+    does not take it yet. So check only warns (status 0) and run marks the
+    case not computed (status 1, a declared no-method), never an input
+    refusal that check did not predict (found by benchmarks/fuzz_decks.py)."""
+    text = BODY.replace("R(1)=0.0,", "ZU(1)=0.0, 0.3, 0.5, R(1)=0.0,")
+    deck = _write(tmp_path, text)
+    status, out = _check(deck, capsys)
+    assert status == 0 and "warning [count]: ZU gives 3 of the NX = 6 stations" in out
+    status, report, err = _run(deck, capsys)
+    assert status == run_module.MARKED == 1
+    assert "not computed: $BODY ZU gives 3 of the NX=6 stations" in err and "(DATCOM section 4.2)" in err
+    assert report is not None and not NON_FINITE.search(report)
