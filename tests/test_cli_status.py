@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 
 import datcom_py.engine as engine
+import datcom_py.engine.body as engine_body  # where the body-alone pages call body_point
 from datcom_py.cli import main
 from datcom_py.cli import run as run_module
 from datcom_py.errors import DatcomError, NoMethod, UnsupportedConfiguration
@@ -90,7 +91,7 @@ def test_status_1_a_value_that_is_not_finite_is_marked_and_named(tmp_path, capsy
         result.columns["CLA"] = (np.full_like(values, np.nan), flags)
         return result
 
-    monkeypatch.setattr(engine, "body_point", nan_lift_slope)
+    monkeypatch.setattr(engine_body, "body_point", nan_lift_slope)
     deck = _deck(tmp_path, BODY.read_text())
     assert main([str(deck)]) == 1
     report = deck.with_name("datcom.out").read_text()
@@ -174,7 +175,7 @@ def _zero_division(*args, **kwargs):
 
 def test_status_4_an_internal_error_names_the_case_and_the_others_run(tmp_path, monkeypatch, capsys):
     monkeypatch.setattr(engine, "STRICT", False)  # record the bug instead of raising it
-    monkeypatch.setattr(engine, "body_point", _zero_division)
+    monkeypatch.setattr(engine_body, "body_point", _zero_division)
     deck = _deck(tmp_path, BODY.read_text() + _vtail_case("0.2, 0.4"))
     assert main([str(deck)]) == 4
     report = deck.with_name("datcom.out").read_text()
@@ -194,7 +195,7 @@ def test_status_4_an_internal_error_names_the_case_and_the_others_run(tmp_path, 
 def test_strict_mode_raises_the_bug_and_records_it_otherwise(monkeypatch):
     from parsers.dcm import read_deck
 
-    monkeypatch.setattr(engine, "body_point", _zero_division)
+    monkeypatch.setattr(engine_body, "body_point", _zero_division)
     deck = read_deck(BODY)
     with pytest.raises(ZeroDivisionError):
         engine.run_deck(deck, strict=True)

@@ -40,6 +40,8 @@ def run(args: argparse.Namespace) -> int:
               file=sys.stderr)
         return NOT_A_DECK
     aborts = _case_aborts(deck, args.deck)
+    for index, lines in _section_cards(deck, args.deck).items():
+        aborts[index] = aborts.get(index, []) + lines
     for lines in aborts.values():
         print("\n".join(lines))
     skipped = sorted({c.index for c in deck.cases if not c.runnable} | set(aborts))
@@ -68,4 +70,29 @@ def _case_aborts(deck, path: Path) -> dict[int, list[str]]:
             label = f" ({case.caseid.strip()})" if case.caseid.strip() else ""
             found[case.index] = [f"{path}:{line}:1: error: case {case.index}{label} "
                                  f"would be aborted by DATCOM: {m}" for m in messages]
+    return found
+
+
+def _section_cards(deck, path: Path) -> dict[int, list[str]]:
+    """NACA section cards that the section methods cannot read (the reader
+    keeps a card's text; its designation is parsed where the section is
+    built, ``geometry.airfoils.parse_designation``), for the cases the
+    reader lets run, located at the card's line. Supersonic (NACA-S) cards
+    are a declared no-method of the engine, not an input error."""
+    from datcom_py.errors import DatcomError
+    from datcom_py.geometry.airfoils import parse_designation
+
+    found: dict[int, list[str]] = {}
+    for case in deck.cases:
+        if not case.runnable:
+            continue
+        for card in case.sections:
+            if card.series.upper() == "S":
+                continue
+            text = card.text or f"NACA-{card.component}-{card.series}-{card.designation}"
+            try:
+                parse_designation(text)
+            except DatcomError as exc:
+                found.setdefault(case.index, []).append(
+                    f"{path}:{card.line}:1: error [section-card]: case {case.index}: {exc}")
     return found

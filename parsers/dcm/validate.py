@@ -114,6 +114,10 @@ def validate_case(case, where, file: str) -> list[DeckError]:
                 _count(check, namelist, name, *spec)
     if case.has("FLTCON"):
         _flight(check)
+    elif any(case.has(nl) for nl in ("LARWB", "TRNJET", "HYPEFF")):
+        # DATCOM's MAJERR skips these cases; the flight check then finds no speed
+        check.add("no flight conditions: the case needs FLTCON with a speed (MACH or VINF)",
+                  "FLTCON", None, code="missing")
     if case.has("OPTINS"):
         for name, what in (("SREF", "reference area"), ("CBARR", "reference length"),
                            ("BLREF", "reference span")):
@@ -284,6 +288,12 @@ def _angles(check: _Case) -> None:
                   fl, "NALPHA" if check.value(fl, "NALPHA") is not None else "ALSCHD",
                   code="count")
         return
+    if nalpha == 1 and check.case.damp and any(check.case.has(nl) for nl in PLANFORMS):
+        check.add("one angle of attack with DAMP: the surfaces' dynamic derivatives take the "
+                  "lift-curve slope, a difference between two angles (0 with one)",
+                  fl, "NALPHA" if check.value(fl, "NALPHA") is not None else "ALSCHD",
+                  code="count")
+        return
     seen: dict[float, int] = {}
     for index in range(nalpha):
         alpha = given.get(index, UNUSED)
@@ -419,6 +429,10 @@ def _body(check: _Case) -> None:
         return
     if nx > 20:
         return  # said by the limit check
+    if nx >= 2 and not check.elements("BODY", "X"):
+        check.add(f"NX = {nx} without the stations X: the body is not defined", "BODY", "NX",
+                  code="missing")
+        return
     stations = [v for i, v in sorted(check.elements("BODY", "X").items()) if i < nx]
     for i in range(1, len(stations)):
         if stations[i] < stations[i - 1]:
@@ -462,6 +476,11 @@ def _coordinates(check: _Case, nl: str) -> None:
         return
     npts = check.value(nl, "NPTS")
     used = sorted(xcord)[: int(round(npts))] if npts and npts >= 1 else sorted(xcord)
+    if len(used) < 3:  # the mean-line slope is a difference over neighbouring points
+        check.add(f"{'NPTS' if npts is not None else 'XCORD'} gives {len(used)} section "
+                  "point(s): a section from coordinates needs at least 3", nl,
+                  "NPTS" if npts is not None else "XCORD", code="count")
+        return
     for before, after in zip(used, used[1:]):
         if not xcord[after] > xcord[before]:  # the section's slopes divide by the step
             check.add(f"XCORD({after + 1}) = {_show(xcord[after])} after XCORD({before + 1}) = "

@@ -503,3 +503,55 @@ def test_a_partial_zu_is_warned_by_check_and_marked_not_computed_by_run(tmp_path
     assert status == run_module.MARKED == 1
     assert "not computed: $BODY ZU gives 3 of the NX=6 stations" in err and "(DATCOM section 4.2)" in err
     assert report is not None and not NON_FINITE.search(report)
+
+
+# More inputs found by the fuzz harness (benchmarks/fuzz_decks.py --seed 7,
+# ids 1716, 2953, 4726, 2364, 1636): check passed each, and run refused it
+# for its input or raised. Each is now an error of check at its card, and
+# run refuses the same case with status 2.
+MORE_REFUSED = [
+    ("two section points", "coord", "NPTS=5.0", "NPTS=2.0", "2.0", "WGSCHR", "NPTS",
+     "NPTS gives 2 section point(s): a section from coordinates needs at least 3"),
+    ("one angle of attack with DAMP", "wing",
+     "NALPHA=13.0, ALSCHD(1)=-6.0, -4.0, -2.0, 0.0, 2.0, 4.0, 6.0,\n   8.0, 10.0, 12.0, 14.0, 16.0, 18.0$",
+     "NALPHA=1.0, ALSCHD(1)=2.0$\nDAMP", "1.0", "FLTCON", "NALPHA",
+     "one angle of attack with DAMP: the surfaces' dynamic derivatives take the lift-curve slope"),
+    ("NX without the stations X", "body", "X(1)=0.0, 0.5074, 1.0844, 2.1688, 5.6125, 10.7781,",
+     "S(1)=0.0, 0.5074, 1.0844, 2.1688, 5.6125, 10.7781,", ("NX=", "6.0"), "BODY", "NX",
+     "NX = 6 without the stations X: the body is not defined"),
+]
+
+
+@pytest.mark.parametrize("label, name, old, new, at, namelist, variable, message", MORE_REFUSED,
+                         ids=[r[0] for r in MORE_REFUSED])
+def test_more_inputs_check_refuses_as_run_does(tmp_path, capsys, label, name, old, new, at,
+                                                namelist, variable, message):
+    text = DECKS[name]
+    assert old in text
+    deck = _write(tmp_path, text.replace(old, new, 1))
+    status, out = _check(deck, capsys)
+    line, column = _position(text, old, new, at)
+    assert status == 2
+    assert f"{deck}:{line}:{column}: error" in out and message in out
+    assert f"(namelist ${namelist}, variable {variable})" in out
+    status, report, err = _run(deck, capsys)
+    assert status == 2 and report is not None and NUMBER_PAGE not in report
+
+
+def test_a_section_card_the_methods_cannot_read_is_an_error_of_check(tmp_path, capsys):
+    deck = _write(tmp_path, WING.replace("NACA-W-4-1417", "NACA-W-5-23"))
+    status, out = _check(deck, capsys)
+    line = WING.splitlines().index("NACA-W-4-1417") + 1
+    assert status == 2
+    assert f"{deck}:{line}:1: error [section-card]: case 1: not a NACA 4-digit" in out
+    status, report, err = _run(deck, capsys)
+    assert status == 2 and "not a NACA 4-digit" in err
+
+
+def test_a_special_analysis_without_fltcon_is_an_error_of_check(tmp_path, capsys):
+    # a transverse-jet case (DATCOM's MAJERR skips TRNJET cases) without FLTCON
+    text = " $TRNJET NT=2.0, TIME(1)=0.0, 1.0$\nCASEID JET\nNEXT CASE\n"
+    deck = _write(tmp_path, text)
+    status, out = _check(deck, capsys)
+    assert status == 2 and "no flight conditions: the case needs FLTCON with a speed" in out
+    assert main([str(deck)]) == 2
