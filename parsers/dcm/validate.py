@@ -245,8 +245,9 @@ def _flight(check: _Case) -> None:
             break
     rnnub = check.elements(fl, "RNNUB")
     nmach = max(1, _count_of(check, fl, "NMACH", "MACH" if check.elements(fl, "MACH") else "VINF"))
-    missing = [i for i in range(nmach) if i not in rnnub]
-    if rnnub and missing:  # the methods take log10 of the Reynolds number
+    # (a count beyond DATCOM's 20 is the count check's error; never iterate over it)
+    missing = [i for i in range(nmach) if i not in rnnub] if rnnub and nmach <= 20 else []
+    if missing:  # the methods take log10 of the Reynolds number
         check.add(f"RNNUB gives {nmach - len(missing)} of the {nmach} Mach numbers' Reynolds "
                   f"numbers: RNNUB({missing[0] + 1}) is not given", fl, "RNNUB", code="count")
     _angles(check)
